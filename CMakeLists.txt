@@ -46,19 +46,24 @@ add_library(texel
   src/image/hdr.cpp
   src/image/checker.cpp
   src/image/compare.cpp
+  src/image/procedural.cpp
   src/texture/format.cpp
   src/texture/texture.cpp
   src/texture/mipmap.cpp
   src/texture/sample.cpp
+  src/texture/filter_rgba8.cpp
   src/texture/environment.cpp
+  src/texture/procedural_environment.cpp
   src/texture/texture_unit.cpp
   src/pipeline/vertex_array.cpp
   src/pipeline/framebuffer.cpp
   src/pipeline/thread_pool.cpp
+  src/pipeline/simd.cpp
   src/geometry/mesh.cpp
   src/geometry/obj.cpp
   src/geometry/gltf.cpp
   src/geometry/tangents.cpp
+  src/geometry/displacement.cpp
   src/geometry/primitives.cpp
   src/geometry/projection.cpp
   src/geometry/obj_writer.cpp
@@ -66,14 +71,37 @@ add_library(texel
   src/geometry/parametric.cpp
   src/geometry/bezier.cpp
   src/geometry/teapot.cpp
+  src/geometry/terrain.cpp
+  src/geometry/morph_targets.cpp
   src/scene/camera.cpp
   src/scene/model.cpp
   src/scene/render.cpp
   src/scene/builtin.cpp
   src/scene/panels.cpp
   src/scene/bench_scenes.cpp
+  src/scene/scene_render.cpp
+  src/scene/skybox.cpp
+  src/shading/environment_map.cpp
+  src/scene/edge_lines.cpp
+  src/scene/particles.cpp
+  src/scene/gallery.cpp
+  src/scene/names.cpp
+  src/scene/scene_file.cpp
+  src/scene/scene_file_keys.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/gallery_scenes.cpp
 )
+# scenes/gallery/*.json, embedded so that `texel gallery` needs no files at run time.
+file(GLOB TEXEL_GALLERY_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/gallery/*.json)
+list(SORT TEXEL_GALLERY_SCENES)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/gallery_scenes.cpp
+  COMMAND ${CMAKE_COMMAND} "-DFILES=${TEXEL_GALLERY_SCENES}" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/gallery_scenes.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_scenes.cmake
+  DEPENDS ${TEXEL_GALLERY_SCENES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_scenes.cmake
+  COMMENT "Embedding the gallery's scene files" VERBATIM)
 add_library(texel::texel ALIAS texel)
+# The SIMD kernels give the scalar path's bits only if no multiply-add is fused (simd.hpp).
+set_source_files_properties(src/texture/filter_rgba8.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(texel PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
@@ -87,7 +115,8 @@ set_target_properties(texel PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # --- the command line ----------------------------------------------------------------------
 add_executable(texel-cli apps/texel/main.cpp apps/texel/parse.cpp apps/texel/render_command.cpp
                apps/texel/compare_command.cpp apps/texel/project_command.cpp apps/texel/projector_options.cpp
-               apps/texel/bench_command.cpp)
+               apps/texel/bench_command.cpp apps/texel/animation_output.cpp
+               apps/texel/gallery_command.cpp)
 set_target_properties(texel-cli PROPERTIES OUTPUT_NAME texel RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(texel-cli PRIVATE texel CLI11::CLI11)
 target_compile_options(texel-cli PRIVATE ${TEXEL_WARNINGS})
@@ -97,6 +126,7 @@ if(TEXEL_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 add_subdirectory(tools/glref)
+add_subdirectory(benchmarks)  # texel_benchmarks (Google Benchmark) and glbench (llvmpipe timing)
 if(TEXEL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

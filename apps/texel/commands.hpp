@@ -23,11 +23,19 @@ struct RenderArgs {
   std::string eye, target, up, fov, zNear, zFar;
   std::string texture, background, cull, interpolation, shading, threads = "0";
   std::string wrap, minFilter, magFilter, lodBias, border, anisotropy, lodLog2, environment;
+  std::string time, frames, fps;  // scene files: the still's time; an animation's frame count and rate
   bool quiet = false;
   ProjectorArgs mapping;
 };
 int runRender(const RenderArgs& a);
 void addRenderOptions(CLI::App* app, RenderArgs& r);
+
+struct GalleryArgs {
+  std::string output, size, only, threads = "0", frames;
+  bool list = false, quiet = false;
+};
+int runGallery(const GalleryArgs& g);
+void addGalleryOptions(CLI::App* app, GalleryArgs& g);
 
 struct CompareArgs {
   std::string a, b, diff, minPsnr, tolerance = "2", minFraction;

@@ -1,4 +1,4 @@
-// texel — the command line: render, compare, project, info, bench.
+// texel — the command line: render, compare, project, info, bench, gallery.
 #include <cstdio>
 #include <string>
 
@@ -30,14 +30,18 @@ int main(int argc, char** argv) {
   CLI::App* benchCmd = app.add_subcommand(
       "bench", "time a benchmark scene as shared/bench/SCENES.md does; prints one RESULT line");
   addBenchOptions(benchCmd, bench);
+  GalleryArgs gallery;
+  CLI::App* galleryCmd = app.add_subcommand(
+      "gallery", "render one picture per technique of the slides, with an index.html that shows them");
+  addGalleryOptions(galleryCmd, gallery);
   InfoArgs info;
   CLI::App* infoCmd = app.add_subcommand("info", "print a mesh's vertices, triangles, bounds, UV range and stretch");
   addInfoOptions(infoCmd, info);
 
   const std::string first = argc > 1 ? argv[1] : "";
   if (!first.empty() && first[0] != '-' && first != "render" && first != "compare" && first != "project" &&
-      first != "info" && first != "bench") {
-    std::fprintf(stderr, "texel: unknown command '%s' (commands: render, compare, project, info, bench; see texel --help)\n",
+      first != "info" && first != "bench" && first != "gallery") {
+    std::fprintf(stderr, "texel: unknown command '%s' (commands: render, compare, project, info, bench, gallery; see texel --help)\n",
                  argv[1]);
     return 2;
   }
@@ -62,6 +66,7 @@ int main(int argc, char** argv) {
     if (projectCmd->parsed()) return runProject(project);
     if (infoCmd->parsed()) return runInfo(info);
     if (benchCmd->parsed()) return runBench(bench);
+    if (galleryCmd->parsed()) return runGallery(gallery);
   } catch (const texel::Error& e) {
     std::fprintf(stderr, "texel: %s\n", e.what());
     return 2;

@@ -1,3 +1,4 @@
+// apps/texel/parse.cpp — strict parsing of command-line values (parse.hpp).
 #include "parse.hpp"
 
 #include <charconv>
@@ -8,6 +9,7 @@
 
 #include "commands.hpp"
 #include "texel/error.hpp"
+#include "texel/scene/names.hpp"
 
 namespace texel::cli {
 
@@ -120,38 +122,26 @@ Shading parseShading(const std::string& flag, const std::string& value) {
   fail(flag, value, "is not one of unlit, flat, gouraud, phong");
 }
 
-Wrap parseWrap(const std::string& flag, const std::string& value) {
-  if (value == "repeat") return Wrap::Repeat;
-  if (value == "mirrored-repeat") return Wrap::MirroredRepeat;
-  if (value == "clamp-to-edge") return Wrap::ClampToEdge;
-  if (value == "clamp-to-border") return Wrap::ClampToBorder;
-  if (value == "mirror-clamp-to-edge") return Wrap::MirrorClampToEdge;
-  fail(flag, value, "is not one of repeat, mirrored-repeat, clamp-to-edge, clamp-to-border, mirror-clamp-to-edge");
+// The sampler names come from the library's tables (texel/scene/names.hpp), which scene
+// files read too.
+template <class E>
+E parseNamed(const std::string& flag, const std::string& value, std::span<const Named<E>> names) {
+  if (auto v = lookupName(names, value)) return *v;
+  fail(flag, value, "is not one of " + nameList(names));
 }
 
+Wrap parseWrap(const std::string& flag, const std::string& value) { return parseNamed(flag, value, wrapNames()); }
+
 MinFilter parseMinFilter(const std::string& flag, const std::string& value) {
-  if (value == "nearest") return MinFilter::Nearest;
-  if (value == "linear") return MinFilter::Linear;
-  if (value == "nearest-mipmap-nearest") return MinFilter::NearestMipmapNearest;
-  if (value == "linear-mipmap-nearest") return MinFilter::LinearMipmapNearest;
-  if (value == "nearest-mipmap-linear") return MinFilter::NearestMipmapLinear;
-  if (value == "linear-mipmap-linear") return MinFilter::LinearMipmapLinear;
-  if (value == "ewa") return MinFilter::EWA;
-  fail(flag, value,
-       "is not one of nearest, linear, nearest-mipmap-nearest, linear-mipmap-nearest, nearest-mipmap-linear, "
-       "linear-mipmap-linear, ewa");
+  return parseNamed(flag, value, minFilterNames());
 }
 
 LodLog2 parseLodLog2(const std::string& flag, const std::string& value) {
-  if (value == "llvmpipe") return LodLog2::Llvmpipe;
-  if (value == "exact") return LodLog2::Exact;
-  fail(flag, value, "is not one of llvmpipe, exact");
+  return parseNamed(flag, value, lodLog2Names());
 }
 
 MagFilter parseMagFilter(const std::string& flag, const std::string& value) {
-  if (value == "nearest") return MagFilter::Nearest;
-  if (value == "linear") return MagFilter::Linear;
-  fail(flag, value, "is not one of nearest, linear");
+  return parseNamed(flag, value, magFilterNames());
 }
 
 std::string lower(std::string s) {

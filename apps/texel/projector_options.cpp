@@ -4,6 +4,7 @@
 
 #include "parse.hpp"
 #include "texel/error.hpp"
+#include "texel/scene/names.hpp"
 
 namespace texel::cli {
 
@@ -43,18 +44,14 @@ void addProjectorOptions(CLI::App* app, ProjectorArgs& p, bool required) {
 Mapping parseMapping(const ProjectorArgs& a, const Mesh& mesh) {
   Mapping m;
   Projector& p = m.projector;
-  const std::string& k = a.projector;
-  if (k == "planar-xy") p.kind = ProjectorKind::PlanarXY;
-  else if (k == "planar-yz") p.kind = ProjectorKind::PlanarYZ;
-  else if (k == "planar-xz") p.kind = ProjectorKind::PlanarXZ;
-  else if (k == "cylindrical") p.kind = ProjectorKind::Cylindrical;
-  else if (k == "spherical") p.kind = ProjectorKind::Spherical;
-  else if (k == "box") p.kind = ProjectorKind::Box;
-  else throw Error("--projector: '" + k + "' is not one of planar-xy, planar-yz, planar-xz, cylindrical, spherical, box");
-  if (a.secondMapping.empty() || a.secondMapping == "intermediate-normal") p.second = SecondMapping::IntermediateNormal;
-  else if (a.secondMapping == "object-normal") p.second = SecondMapping::ObjectNormal;
-  else if (a.secondMapping == "center") p.second = SecondMapping::Center;
-  else throw Error("--second-mapping: '" + a.secondMapping + "' is not one of intermediate-normal, object-normal, center");
+  // The names are the library's tables (texel/scene/names.hpp), which scene files read too.
+  const auto kind = lookupName(projectorNames(), a.projector);
+  if (!kind) throw Error("--projector: '" + a.projector + "' is not one of " + nameList(projectorNames()));
+  p.kind = *kind;
+  const auto second = lookupName(secondMappingNames(), a.secondMapping.empty() ? "intermediate-normal" : a.secondMapping);
+  if (!second)
+    throw Error("--second-mapping: '" + a.secondMapping + "' is not one of " + nameList(secondMappingNames()));
+  p.second = *second;
   if (!a.axis.empty()) {
     p.axis = parseVec3("--axis", a.axis);
     if (!(length(p.axis) > 0.0f)) throw Error("--axis: '" + a.axis + "' must not be zero");

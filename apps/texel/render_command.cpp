@@ -1,10 +1,12 @@
-// texel render: a mesh, a builtin or a benchmark scene to a PNG.
+// texel render: a mesh, a builtin, a benchmark scene or a scene file to a PNG; a scene file's
+// animation to a numbered PNG sequence, an MP4 or a GIF.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
 
+#include "animation_output.hpp"
 #include "commands.hpp"
 #include "parse.hpp"
 #include "projector_options.hpp"
@@ -16,6 +18,7 @@
 #include "texel/scene/model.hpp"
 #include "texel/scene/panels.hpp"
 #include "texel/scene/render.hpp"
+#include "texel/scene/scene_file.hpp"
 #include "texel/texture/environment.hpp"
 
 namespace texel::cli {
@@ -153,9 +156,6 @@ Rendered renderModelInput(const RenderArgs& a, const RenderOptions& o, Context& 
   } else {
     const std::string ext = lower(std::filesystem::path(a.input).extension().string());
     if (!std::filesystem::exists(a.input)) throw Error(a.input + ": no such file");
-    if (ext == ".json")
-      throw Error(a.input + ": scene files (.json) are not supported by this version of texel; give a mesh (.obj, .gltf, "
-                            ".glb) or builtin:NAME");
     model = loadModel(a.input);
   }
   if (a.mapping.given()) {  // map texture coordinates on the fly, as `texel project` does
@@ -201,10 +201,134 @@ Rendered renderModelInput(const RenderArgs& a, const RenderOptions& o, Context& 
   return r;
 }
 
+// --- scene files ---------------------------------------------------------------------------
+
+// The flags that have no meaning for a scene file (its objects carry their own shaders,
+// textures, samplers, mappings and environment): each is rejected by name.
+void rejectMeshFlags(const RenderArgs& a) {
+  const std::pair<const char*, const std::string*> flags[] = {
+      {"--texture", &a.texture},           {"--shading", &a.shading},       {"--cull", &a.cull},
+      {"--interpolation", &a.interpolation}, {"--wrap", &a.wrap},           {"--min-filter", &a.minFilter},
+      {"--mag-filter", &a.magFilter},       {"--lod-bias", &a.lodBias},     {"--border", &a.border},
+      {"--anisotropy", &a.anisotropy},      {"--lod-log2", &a.lodLog2},     {"--environment", &a.environment},
+      {"--projector", &a.mapping.projector}, {"--second-mapping", &a.mapping.secondMapping},
+      {"--axis", &a.mapping.axis},          {"--center", &a.mapping.center}, {"--height", &a.mapping.height},
+      {"--radius", &a.mapping.radius},      {"--scale", &a.mapping.scale},   {"--offset", &a.mapping.offset},
+      {"--rotate", &a.mapping.rotate}};
+  for (const auto& [flag, value] : flags)
+    if (!value->empty())
+      throw Error(std::string(flag) + ": not used with a scene file, which sets its objects' materials, textures, samplers, "
+                                      "projectors and environment itself (see docs/scene-files.md)");
+  if (a.mapping.fit) throw Error("--fit: not used with a scene file (set \"fit\" in an object's \"projector\")");
+}
+
+int renderSceneFile(const RenderArgs& a) {
+  rejectMeshFlags(a);
+  const RenderOptions o = parseOptions(a);
+  const bool animated = !a.frames.empty() || !a.fps.empty() || looksLikeFramePattern(a.output) ||
+                        extensionOf(a.output) == ".mp4" || extensionOf(a.output) == ".gif";
+  std::optional<float> time;
+  if (!a.time.empty()) {
+    if (animated)
+      throw Error("--time: sets the time of a still picture, and an animation starts at the scene's animation.start: "
+                  "drop --time, or drop --frames/--fps and the frame pattern");
+    time = parseFloat("--time", a.time, -1e6f, 1e6f);
+  }
+  AnimationOutput out;
+  std::string ffmpeg;
+  int frames = 0;
+  float fps = 24.0f;
+  if (animated) {
+    out = parseAnimationOutput("-o", a.output);
+    if (!a.fps.empty()) fps = parseFloat("--fps", a.fps, 0.0f, 1000.0f, true);
+    if (!a.frames.empty()) frames = parseInt("--frames", a.frames, 1, 100000);
+    if (out.kind != AnimationOutput::Kind::Frames) {  // before anything is rendered
+      ffmpeg = findOnPath("ffmpeg");
+      if (ffmpeg.empty())
+        throw Error("-o: writing '" + a.output + "' needs ffmpeg, which is not on PATH (install ffmpeg, or write frames "
+                    "with -o out/frame_%04d.png)");
+    }
+  } else {
+    if (extensionOf(a.output) != ".png")
+      throw Error("-o: '" + a.output + "' must name a .png file (or, for an animation, a frame pattern such as "
+                  "frame_%04d.png, a .mp4 or a .gif)");
+    const std::filesystem::path outDir = std::filesystem::path(a.output).parent_path();
+    if (!outDir.empty() && !std::filesystem::is_directory(outDir))
+      throw Error("-o: folder '" + outDir.string() + "' does not exist");
+  }
+
+  Scene scene = loadSceneFile(a.input);
+  if (o.size) {
+    scene.width = o.size->x;
+    scene.height = o.size->y;
+  }
+  if (o.background) scene.background = *o.background;
+  applyCamera(o, scene.camera, nullptr);
+  Context ctx(o.threads);
+  Framebuffer fb(scene.width, scene.height);
+
+  if (!animated) {
+    const float t = time.value_or(scene.time);
+    const auto t0 = Clock::now();
+    renderScene(ctx, fb, scene, t);
+    const double ms = msSince(t0);
+    writePng(a.output, fb.toImage());
+    if (!a.quiet)
+      std::fprintf(stderr, "texel: wrote %s (%dx%d, %zu objects, t = %g, %.1f ms to render on %d threads)\n",
+                   a.output.c_str(), fb.width(), fb.height(), scene.objects.size(), double(t), ms, ctx.threads());
+    return 0;
+  }
+
+  // Frame i shows t = start + i / fps; by default the frames cover [start, end).
+  const float start = scene.animation.start;
+  if (frames == 0) frames = std::max(1, int(std::lround(double(scene.animation.end - start) * fps)));
+  std::optional<TempDir> temp;
+  std::string pattern = out.path;
+  if (out.kind == AnimationOutput::Kind::Frames) {
+    const std::filesystem::path dir = std::filesystem::path(frameName(pattern, 0)).parent_path();
+    std::error_code ec;
+    if (!dir.empty()) std::filesystem::create_directories(dir, ec);  // a frame sequence makes its folder
+    if (ec) throw Error("-o: cannot create folder '" + dir.string() + "': " + ec.message());
+  } else {
+    const std::filesystem::path dir = std::filesystem::path(out.path).parent_path();
+    std::error_code ec;
+    if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+    if (ec) throw Error("-o: cannot create folder '" + dir.string() + "': " + ec.message());
+    temp.emplace();
+    pattern = (temp->path() / "frame_%06d.png").string();
+  }
+  ProgressBar progress(frames, !a.quiet && stderrIsTerminal());
+  const auto t0 = Clock::now();
+  for (int i = 0; i < frames; ++i) {
+    progress.update(i);
+    renderScene(ctx, fb, scene, start + float(i) / fps);
+    writePng(frameName(pattern, i), fb.toImage());
+  }
+  progress.update(frames);
+  progress.finish();
+  const double msPerFrame = msSince(t0) / frames;
+  if (out.kind != AnimationOutput::Kind::Frames) encodeClip(ffmpeg, pattern, fps, out.kind, out.path);
+  if (!a.quiet) {
+    const float last = start + float(frames - 1) / fps;
+    if (out.kind == AnimationOutput::Kind::Frames)
+      std::fprintf(stderr, "texel: wrote %d frames %s .. %s (%dx%d, t = %g .. %g at %g fps, %.1f ms per frame on %d threads)\n",
+                   frames, frameName(pattern, 0).c_str(), frameName(pattern, frames - 1).c_str(), fb.width(), fb.height(),
+                   double(start), double(last), double(fps), msPerFrame, ctx.threads());
+    else
+      std::fprintf(stderr, "texel: wrote %s (%d frames, %dx%d, t = %g .. %g at %g fps, %.1f ms per frame on %d threads)\n",
+                   out.path.c_str(), frames, fb.width(), fb.height(), double(start), double(last), double(fps), msPerFrame,
+                   ctx.threads());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int runRender(const RenderArgs& a) {
   // Everything is checked before anything is rendered or written.
+  if (a.input.rfind("builtin:", 0) != 0 && extensionOf(a.input) == ".json") return renderSceneFile(a);
+  for (const auto& [flag, value] : {std::pair{"--time", &a.time}, {"--frames", &a.frames}, {"--fps", &a.fps}})
+    if (!value->empty()) throw Error(std::string(flag) + ": only scene files (.json) have a time and an animation");
   if (lower(std::filesystem::path(a.output).extension().string()) != ".png")
     throw Error("-o: '" + a.output + "' must name a .png file");
   const std::filesystem::path outDir = std::filesystem::path(a.output).parent_path();
@@ -231,8 +355,12 @@ void addRenderOptions(CLI::App* app, RenderArgs& r) {
   for (const BuiltinInfo& b : builtinScenes()) builtinList += "\n  builtin:" + b.name + "  " + b.description;
   for (const std::string& b : benchSceneNames())
     builtinList += "\n  builtin:" + b + "  the benchmark scene '" + b + "' of SCENES.md (1920x1080 by default)";
-  app->add_option("input", r.input, "INPUT: a mesh (.obj, .gltf, .glb) or builtin:NAME, one of:" + builtinList)->required();
-  app->add_option("-o,--output", r.output, "output PNG file (written whole or not at all)")->required();
+  app->add_option("input", r.input,
+                  "INPUT: a scene file (.json, see docs/scene-files.md), a mesh (.obj, .gltf, .glb) or builtin:NAME, one "
+                  "of:" + builtinList)->required();
+  app->add_option("-o,--output", r.output,
+                  "output PNG file (written whole or not at all); for a scene file's animation a frame pattern such as "
+                  "out/frame_%04d.png (its folder is created), or a .mp4 / .gif clip (needs ffmpeg)")->required();
   app->add_option("--size", r.size, "image size WxH (default 1280x720; 1920x1080 for the benchmark scenes)");
   app->add_option("--eye", r.eye, "camera position X,Y,Z (default: frames the model's bounding box)");
   app->add_option("--target", r.target, "point looked at X,Y,Z (default: the bounding box's centre)");
@@ -265,6 +393,11 @@ void addRenderOptions(CLI::App* app, RenderArgs& r) {
   app->add_option("--environment", r.environment,
                      "environment for builtin:envmap: a cross (4:3 or 3:4) or an equirectangular panorama (.hdr too), "
                      "or six face files +X,-X,+Y,-Y,+Z,-Z separated by commas");
+  app->add_option("--time", r.time, "scene files: the time t in seconds of the still picture (default: the scene's \"time\")");
+  app->add_option("--frames", r.frames,
+                  "scene files: render an animation of N frames, frame i at t = animation.start + i / fps (default: "
+                  "(animation.end - animation.start) x fps)");
+  app->add_option("--fps", r.fps, "scene files: frames per second of the animation (default 24)");
   app->add_option("--threads", r.threads, "worker threads, 0 = one per core (default 0)");
   app->add_flag("--quiet", r.quiet, "print nothing on success");
   addProjectorOptions(app, r.mapping, false);

@@ -2,8 +2,17 @@
 // no interlace, every row with the Sub filter, deflated by zlib at a fast level. It is
 // several times faster than stb_image_write's encoder on rendered pictures, with files of
 // about the same size.
+//
+// The zlib stream (RFC 1950) is deflated in pieces on all cores, as pigz does: each piece
+// of kPiece bytes is raw deflate (RFC 1951) ending on a byte boundary (Z_SYNC_FLUSH; the
+// last one with Z_FINISH), the pieces are concatenated behind one zlib header, and the
+// Adler-32 of the whole is combined from the pieces'. The pieces do not depend on the
+// thread count, so neither do the file's bytes.
+#include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <zlib.h>
@@ -27,6 +36,53 @@ void chunk(std::vector<unsigned char>& out, const char type[4], const unsigned c
   put32(out, uint32_t(crc32(0L, out.data() + start, uInt(size + 4))));
 }
 
+constexpr size_t kPiece = size_t(1) << 20;  // bytes of filtered rows per deflated piece
+constexpr int kLevel = 2;
+
+// The zlib stream of `raw`: the header, the pieces, the Adler-32 (RFC 1950).
+std::vector<unsigned char> deflatePieces(const std::vector<unsigned char>& raw) {
+  const size_t pieces = std::max<size_t>(1, (raw.size() + kPiece - 1) / kPiece);
+  std::vector<std::vector<unsigned char>> packed(pieces);
+  std::vector<uLong> adler(pieces);
+  std::atomic<size_t> next{0};
+  std::atomic<bool> failed{false};
+  auto work = [&] {
+    for (size_t i; (i = next.fetch_add(1)) < pieces;) {
+      const size_t begin = i * kPiece, size = std::min(kPiece, raw.size() - begin);
+      z_stream z{};
+      if (deflateInit2(&z, kLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
+        failed = true;
+        return;
+      }
+      packed[i].resize(deflateBound(&z, uLong(size)) + 16);
+      z.next_in = const_cast<Bytef*>(raw.data() + begin);
+      z.avail_in = uInt(size);
+      z.next_out = packed[i].data();
+      z.avail_out = uInt(packed[i].size());
+      const int rc = deflate(&z, i + 1 == pieces ? Z_FINISH : Z_SYNC_FLUSH);
+      if ((i + 1 == pieces ? rc != Z_STREAM_END : rc != Z_OK) || z.avail_in != 0) failed = true;
+      packed[i].resize(z.total_out);
+      deflateEnd(&z);
+      adler[i] = adler32(adler32(0L, nullptr, 0), raw.data() + begin, uInt(size));
+    }
+  };
+  const size_t threads = std::min<size_t>(pieces, std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (failed) throw Error("PNG encoding failed (zlib)");
+
+  std::vector<unsigned char> out = {0x78, 0x5e};  // deflate, 32K window, a fast level (FLEVEL 1)
+  uLong sum = adler32(0L, nullptr, 0);
+  for (size_t i = 0; i < pieces; ++i) {
+    out.insert(out.end(), packed[i].begin(), packed[i].end());
+    sum = adler32_combine(sum, adler[i], z_off_t(std::min(kPiece, raw.size() - i * kPiece)));
+  }
+  put32(out, uint32_t(sum));
+  return out;
+}
+
 }  // namespace
 
 std::vector<unsigned char> encodePng(const Image& image) {
@@ -42,10 +98,7 @@ std::vector<unsigned char> encodePng(const Image& image) {
     std::memcpy(dst + 1, src, size_t(n));
     for (size_t i = size_t(n); i < rowBytes; ++i) dst[1 + i] = (unsigned char)(src[i] - src[i - size_t(n)]);
   }
-  uLongf packedSize = compressBound(uLong(raw.size()));
-  std::vector<unsigned char> packed(packedSize);
-  if (compress2(packed.data(), &packedSize, raw.data(), uLong(raw.size()), 2) != Z_OK)
-    throw Error("PNG encoding failed (zlib)");
+  const std::vector<unsigned char> packed = deflatePieces(raw);
 
   std::vector<unsigned char> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   unsigned char ihdr[13];
@@ -57,9 +110,9 @@ std::vector<unsigned char> encodePng(const Image& image) {
   ihdr[8] = 8;                 // bit depth
   ihdr[9] = colourType[n];
   ihdr[10] = ihdr[11] = ihdr[12] = 0;  // deflate, adaptive filtering, no interlace
-  out.reserve(packedSize + 64);
+  out.reserve(packed.size() + 64);
   chunk(out, "IHDR", ihdr, sizeof ihdr);
-  chunk(out, "IDAT", packed.data(), packedSize);
+  chunk(out, "IDAT", packed.data(), packed.size());
   chunk(out, "IEND", nullptr, 0);
   return out;
 }

@@ -129,12 +129,17 @@ float component(const std::byte* p, AttribType type, bool normalized) {
 
 void VertexArray::fetch(uint32_t index, VertexIn& out) const {
   out.vertexID = index;
+  out.attrib = current_;  // what the disabled attributes read
   for (size_t i = 0; i < attribs_.size(); ++i) {
-    if (!used_[i]) {
-      out.attrib[i] = current_[i];
+    if (!used_[i]) continue;
+    const VertexAttribPointer& a = attribs_[i];
+    if (a.type == AttribType::Float) {  // the common case: the floats as they are
+      float v[4] = {0, 0, 0, 1};
+      const size_t stride = a.stride ? a.stride : size_t(a.size) * 4;
+      std::memcpy(v, a.buffer.data() + a.offset + size_t(index) * stride, size_t(a.size) * 4);
+      out.attrib[i] = vec4(v[0], v[1], v[2], v[3]);
       continue;
     }
-    const VertexAttribPointer& a = attribs_[i];
     const std::byte* p = a.buffer.data() + a.offset + size_t(index) * a.effectiveStride();
     const size_t step = attribTypeSize(a.type);
     vec4 v(0, 0, 0, 1);

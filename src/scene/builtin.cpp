@@ -300,4 +300,23 @@ BuiltinScene makeBuiltin(const std::string& name) {
   throw Error("builtin:" + name + ": unknown builtin scene (known: " + known + ")");
 }
 
+void renderBuiltin(Context& ctx, Framebuffer& fb, BuiltinScene& scene) {
+  Model& model = scene.model;
+  bool mipmapped = usesMipmaps(model.sampler.minFilter);
+  for (const auto& s : model.materialSamplers) mipmapped = mipmapped || (s && usesMipmaps(s->minFilter));
+  for (const Panel& p : scene.panels) mipmapped = mipmapped || (p.minFilter && usesMipmaps(*p.minFilter));
+  if (mipmapped) model.ensureMipmaps();
+  RenderSettings settings;
+  settings.width = fb.width();
+  settings.height = fb.height();
+  settings.shading = scene.shading;
+  settings.background = model.background.value_or(settings.background);
+  const float aspect = float(fb.width()) / float(fb.height());
+  const Camera camera = model.camera.value_or(frameBounds(bounds(model.mesh), 45.0f, aspect));
+  if (scene.panels.empty())
+    renderModel(ctx, fb, model, camera, settings);
+  else
+    renderPanels(ctx, fb, model, camera, settings, scene.panels, scene.columns);
+}
+
 }  // namespace texel

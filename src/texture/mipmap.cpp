@@ -41,6 +41,23 @@ Taps taps(int i, int parent, int child) {
   return {std::clamp(f, 0, parent - 1), std::clamp(f + 1, 0, parent - 1), u - float(f)};
 }
 
+// (a + b + 1) >> 1 in each of the four bytes at once.
+uint32_t averageBytes(uint32_t a, uint32_t b) { return (a | b) - (((a ^ b) & 0xfefefefeu) >> 1); }
+
+// The 8-bit rule below for a parent of even width and height, each layer on its own: every
+// weight is 1/2, so the child texel is avg(avg(t00, t10), avg(t01, t11)) per channel, with
+// avg(a, b) = a + (((b - a) 128 + 128) >> 8) = (a + b + 1) >> 1.
+void boxEven8(const TextureLevel& p, TextureLevel& c) {
+  for (int z = 0; z < c.depth; ++z)
+    for (int y = 0; y < c.height; ++y) {
+      const uint32_t* r0 = p.texels.data() + p.index(0, 2 * y, z);
+      const uint32_t* r1 = r0 + p.width;
+      uint32_t* out = c.texels.data() + c.index(0, y, z);
+      for (int x = 0; x < c.width; ++x)
+        out[x] = averageBytes(averageBytes(r0[2 * x], r0[2 * x + 1]), averageBytes(r1[2 * x], r1[2 * x + 1]));
+    }
+}
+
 }  // namespace
 
 void Texture::generateMipmaps() {
@@ -63,6 +80,11 @@ void Texture::generateMipmaps() {
       // y (then z). For an even parent every weight is 1/2 (128), which makes the box
       // ((a + b + 1) >> 1 + (c + d + 1) >> 1 + 1) >> 1, within 1 of (a + b + c + d + 2) >> 2.
       c.texels.resize(count);
+      if (!is3D && p.width % 2 == 0 && p.height % 2 == 0) {
+        boxEven8(p, c);
+        specify8(levelCount(), w, h, d, std::move(c.texels));
+        continue;
+      }
       auto weight = [](const Taps& t) { return t.i0 == t.i1 ? 0 : int(std::lrint(t.w1 * 256.0f)); };
       auto lerp = [](int a, int b, int weight8) { return a + (((b - a) * weight8 + 128) >> 8); };
       for (int z = 0; z < d; ++z)

@@ -1,8 +1,11 @@
 #include "texel/texture/sample.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <type_traits>
 
+#include "filter_rgba8.hpp"
 #include "texel/texture/cube.hpp"
 #include "texel/texture/wrap.hpp"
 
@@ -29,7 +32,7 @@ struct Float32 {
 };
 
 template <class F>
-vec4 withDecoder(const Texture& t, F&& fn) {
+auto withDecoder(const Texture& t, F&& fn) {
   if (t.isFloat()) return fn(Float32{});
   if (t.isSrgb()) return fn(Srgb8{});
   return fn(Unorm8{});
@@ -122,6 +125,14 @@ vec4 filterLevel2D(const Texture& tex, const TextureLevel& l, const SamplerState
   const float a = fracOf(x, i0), b = fracOf(y, j0);
   const int is[2] = {wrapTexel(s.wrapS, i0, l.width), wrapTexel(s.wrapS, i0 + 1, l.width)};
   const int js[2] = {wrapTexel(s.wrapT, j0, l.height), wrapTexel(s.wrapT, j0 + 1, l.height)};
+  if constexpr (std::is_same_v<D, Unorm8>) {  // no border texel: the SIMD kernel
+    if (is[0] != kBorderTexel && is[1] != kBorderTexel && js[0] != kBorderTexel && js[1] != kBorderTexel) {
+      const uint32_t* row0 = l.texels.data() + layerBase + size_t(js[0]) * size_t(l.width);
+      const uint32_t* row1 = l.texels.data() + layerBase + size_t(js[1]) * size_t(l.width);
+      const uint32_t texels[4] = {row0[is[0]], row0[is[1]], row1[is[0]], row1[is[1]]};
+      return filter::bilinearRgba8(texels, a, b);
+    }
+  }
   auto at = [&](int i, int j) {
     if (i == kBorderTexel || j == kBorderTexel) return borderColor(tex, s);
     return decode(l, layerBase + size_t(j) * size_t(l.width) + size_t(i));
@@ -158,6 +169,13 @@ vec4 filterCubeLevel(const TextureLevel& l, const SamplerState& s, const D& deco
   const float x = u - 0.5f, y = v - 0.5f;
   const int i0 = floorToInt(x), j0 = floorToInt(y);
   const float a = fracOf(x, i0), b = fracOf(y, j0);
+  if constexpr (std::is_same_v<D, Unorm8>) {  // inside the face: the SIMD kernel, same sum
+    if (i0 >= 0 && j0 >= 0 && i0 + 1 < n && j0 + 1 < n) {
+      const uint32_t* row0 = l.texels.data() + l.index(i0, j0, fc.face);
+      const uint32_t texels[4] = {row0[0], row0[1], row0[n], row0[n + 1]};
+      return filter::bilinearRgba8(texels, a, b);
+    }
+  }
   vec4 t[4];
   bool corner[4];
   int corners = 0;
@@ -179,42 +197,67 @@ bool linearWithin(MinFilter f) {
          f == MinFilter::EWA;
 }
 
-// fn(level, linear) samples one level. lambda already includes the biases.
-template <class LevelFn>
-vec4 sampleMipmapped(const Texture& tex, const SamplerState& s, float lambda, LevelFn&& fn) {
+// Which levels a lookup at lambda (biases included) reads, and how it weighs them.
+struct MipChoice {
+  int level = 0;        // the level read first
+  int next = -1;        // the level blended in (eq. 8.13), or -1
+  float weight = 0.0f;  // next's weight, frac(lambda)
+  bool linear = false;  // GL_LINEAR within the level(s)
+};
+
+MipChoice chooseMip(const Texture& tex, const SamplerState& s, float lambda) {
   if (std::isnan(lambda)) lambda = 0.0f;
   lambda = std::clamp(lambda, s.minLod, s.maxLod);
   const int base = tex.baseLevel(), last = tex.lastLevel();
-  if (lambda <= 0.0f) return fn(base, s.magFilter == MagFilter::Linear);
+  if (lambda <= 0.0f) return {base, -1, 0.0f, s.magFilter == MagFilter::Linear};
   const bool linear = linearWithin(s.minFilter);
   switch (s.minFilter) {
     case MinFilter::Nearest:
-    case MinFilter::Linear: return fn(base, linear);
+    case MinFilter::Linear: return {base, -1, 0.0f, linear};
     case MinFilter::NearestMipmapNearest:
     case MinFilter::LinearMipmapNearest: {
       // eq. 8.12: d = base for lambda <= 1/2, else base + ceil(lambda + 1/2) - 1, at most q.
       const float d = lambda <= 0.5f ? 0.0f : std::ceil(lambda + 0.5f) - 1.0f;
-      return fn(int(std::min(float(base) + d, float(last))), linear);
+      return {int(std::min(float(base) + d, float(last))), -1, 0.0f, linear};
     }
     default: {
       // eq. 8.13: blend levels floor(lambda) and floor(lambda) + 1 by frac(lambda).
       const float top = float(last - base);
-      if (lambda >= top) return fn(last, linear);
+      if (lambda >= top) return {last, -1, 0.0f, linear};
       const int d1 = base + int(std::floor(lambda));
       const float f = lambda - std::floor(lambda);
-      const vec4 t1 = fn(d1, linear);
-      if (f == 0.0f) return t1;
-      return (1.0f - f) * t1 + f * fn(d1 + 1, linear);
+      if (f == 0.0f) return {d1, -1, 0.0f, linear};
+      return {d1, d1 + 1, f, linear};
     }
   }
+}
+
+// fn(level, linear) samples one level.
+template <class LevelFn>
+vec4 sampleChosen(const MipChoice& m, LevelFn&& fn) {
+  const vec4 t1 = fn(m.level, m.linear);
+  if (m.next < 0) return t1;
+  return (1.0f - m.weight) * t1 + m.weight * fn(m.next, m.linear);
+}
+
+template <class LevelFn>
+vec4 sampleMipmapped(const Texture& tex, const SamplerState& s, float lambda, LevelFn&& fn) {
+  return sampleChosen(chooseMip(tex, s, lambda), fn);
 }
 
 // log2(rho) from rho^2 (-inf at 0), as the sampler's LodLog2 says.
 float log2Rho(const SamplerState& s, float rho2) {
   if (s.lodLog2 == LodLog2::Exact || !(rho2 > 0.0f) || !std::isfinite(rho2)) return 0.5f * std::log2(rho2);
-  int e = 0;
-  const float m = std::frexp(rho2, &e);  // rho2 = m * 2^e, 1/2 <= m < 1
-  return 0.5f * (float(e - 1) + (2.0f * m - 1.0f));
+  // rho2 = (1 + f) 2^E with f the mantissa bits: fastlog2 = E + f (frexp's e - 1 and 2m - 1).
+  const uint32_t bits = std::bit_cast<uint32_t>(rho2);
+  const int biased = int(bits >> 23);
+  if (biased == 0) {  // subnormal
+    int e = 0;
+    const float m = std::frexp(rho2, &e);  // rho2 = m * 2^e, 1/2 <= m < 1
+    return 0.5f * (float(e - 1) + (2.0f * m - 1.0f));
+  }
+  const float f = std::bit_cast<float>((bits & 0x7fffffu) | 0x3f800000u) - 1.0f;
+  return 0.5f * (float(biased - 127) + f);
 }
 
 // --- EWA on one level (Heckbert's elliptical Gaussian) --------------------------------------
@@ -312,6 +355,102 @@ vec4 sample2D(const Texture& tex, const SamplerState& s, vec2 st, vec2 dPdx, vec
   });
 }
 
+// --- the four lanes of a quad at once ------------------------------------------------------
+// One level of an RGBA8 texture without border texels (neither wrap is ClampToBorder) for the
+// lanes in `lanes`: exactly what filterLevel2D<Unorm8> gives each (layer 0, no offset), with
+// the lanes' footprints filtered by one SIMD kernel.
+void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, const vec2 c[4], unsigned lanes, bool linear,
+                     vec4 out[4]) {
+  const uint32_t* texels = l.texels.data();
+  const size_t w = size_t(l.width);
+  if (!linear) {
+    for (int k = 0; k < 4; ++k) {
+      if (!(lanes & (1u << k))) continue;
+      const int i = wrapTexel(s.wrapS, floorToInt(c[k].x * float(l.width)), l.width);
+      const int j = wrapTexel(s.wrapT, floorToInt(c[k].y * float(l.height)), l.height);
+      out[k] = filter::decodeRgba8(texels[size_t(j) * w + size_t(i)]);
+    }
+    return;
+  }
+  uint32_t t[16];
+  float a[4], b[4];
+  // GL_REPEAT on sides that are powers of two is a mask (wrapTexel's own shortcut), taken
+  // here without the switch for coordinates well inside int's range.
+  const bool repeatPow2 = s.wrapS == Wrap::Repeat && s.wrapT == Wrap::Repeat && (l.width & (l.width - 1)) == 0 &&
+                          (l.height & (l.height - 1)) == 0;
+  const unsigned maskX = unsigned(l.width - 1), maskY = unsigned(l.height - 1);
+  for (int k = 0; k < 4; ++k) {
+    if (!(lanes & (1u << k))) continue;
+    const float x = c[k].x * float(l.width) - 0.5f, y = c[k].y * float(l.height) - 0.5f;
+    constexpr float kRange = 1073741824.0f;  // floorToInt's own range
+    if (repeatPow2 && std::abs(x) < kRange && std::abs(y) < kRange) {
+      const int ix = int(x), iy = int(y);  // floorToInt, within its range
+      const int i0 = ix - (x < float(ix)), j0 = iy - (y < float(iy));
+      a[k] = fracOf(x, i0);
+      b[k] = fracOf(y, j0);
+      const size_t i[2] = {unsigned(i0) & maskX, unsigned(i0 + 1) & maskX};
+      const uint32_t* row0 = texels + size_t(unsigned(j0) & maskY) * w;
+      const uint32_t* row1 = texels + size_t(unsigned(j0 + 1) & maskY) * w;
+      t[4 * k + 0] = row0[i[0]];
+      t[4 * k + 1] = row0[i[1]];
+      t[4 * k + 2] = row1[i[0]];
+      t[4 * k + 3] = row1[i[1]];
+      continue;
+    }
+    const int i0 = floorToInt(x), j0 = floorToInt(y);
+    a[k] = fracOf(x, i0);
+    b[k] = fracOf(y, j0);
+    const size_t i[2] = {size_t(wrapTexel(s.wrapS, i0, l.width)), size_t(wrapTexel(s.wrapS, i0 + 1, l.width))};
+    const uint32_t* row0 = texels + size_t(wrapTexel(s.wrapT, j0, l.height)) * w;
+    const uint32_t* row1 = texels + size_t(wrapTexel(s.wrapT, j0 + 1, l.height)) * w;
+    t[4 * k + 0] = row0[i[0]];
+    t[4 * k + 1] = row0[i[1]];
+    t[4 * k + 2] = row1[i[0]];
+    t[4 * k + 3] = row1[i[1]];
+  }
+  filter::bilinearQuadRgba8(t, a, b, lanes, out);
+}
+
+// The lanes of a quad: the isotropic lookups share lambda and the levels.
+void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], float bias, unsigned lanes,
+                  vec4 out[4]) {
+  const vec2 dPdx = c[1] - c[0], dPdy = c[0] - c[2];
+  if (!complete(tex, s)) {
+    for (int k = 0; k < 4; ++k) out[k] = kIncomplete;
+    return;
+  }
+  const bool rgba8 = !tex.isFloat() && !tex.isSrgb() && s.wrapS != Wrap::ClampToBorder && s.wrapT != Wrap::ClampToBorder;
+  const bool shared = withDecoder(tex, [&](const auto& decode) {
+    // As sample2D: lambda from the quad's derivatives.
+    const vec2 size(float(tex.width(tex.baseLevel())), float(tex.height(tex.baseLevel())));
+    const vec2 dx = dPdx * size, dy = dPdy * size;
+    const float px2 = dot(dx, dx), py2 = dot(dy, dy);
+    const float lambdaIso = log2Rho(s, std::max(px2, py2)) + s.lodBias + bias;
+    const bool minifying = std::clamp(lambdaIso, s.minLod, s.maxLod) > 0.0f;
+    if (minifying && (s.minFilter == MinFilter::EWA || (s.maxAnisotropy > 1.0f && usesMipmaps(s.minFilter))))
+      return false;  // footprints of their own: lane by lane
+    const MipChoice m = chooseMip(tex, s, lambdaIso);
+    if (rgba8) {  // sampleChosen, four lanes at a time
+      filterQuadRgba8(tex.level(m.level), s, c, lanes, m.linear, out);
+      if (m.next < 0) return true;
+      vec4 next[4];
+      filterQuadRgba8(tex.level(m.next), s, c, lanes, m.linear, next);
+      for (int k = 0; k < 4; ++k)
+        if (lanes & (1u << k)) out[k] = (1.0f - m.weight) * out[k] + m.weight * next[k];
+      return true;
+    }
+    for (int k = 0; k < 4; ++k)
+      if (lanes & (1u << k))
+        out[k] = sampleChosen(m, [&](int lv, bool linear) {
+        return filterLevel2D(tex, tex.level(lv), s, decode, c[k], 0, linear, ivec2(0));
+      });
+    return true;
+  });
+  if (!shared)
+    for (int k = 0; k < 4; ++k)
+      if (lanes & (1u << k)) out[k] = sample2D(tex, s, c[k], dPdx, dPdy, bias, 0, ivec2(0), false, 0.0f);
+}
+
 // Scales a derivative by the base level's size in each filtered dimension.
 template <int Dims>
 float lambdaOf(const Texture& tex, const SamplerState& s, vec3 dPdx, vec3 dPdy) {
@@ -400,6 +539,10 @@ vec4 textureGrad(const Texture1D& tex, const SamplerState& s, float c, float dx,
 }
 vec4 textureGrad(const Texture2D& tex, const SamplerState& s, vec2 c, vec2 dx, vec2 dy, float bias) {
   return sample2D(tex, s, c, dx, dy, bias, 0, ivec2(0), false, 0.0f);
+}
+void textureQuad(const Texture2D& tex, const SamplerState& s, const vec2 c[4], float bias, vec4 out[4],
+                 unsigned lanes) {
+  sampleQuad2D(tex, s, c, bias, lanes & 0xfu, out);
 }
 vec4 textureGrad(const Texture3D& tex, const SamplerState& s, vec3 c, vec3 dx, vec3 dy, float bias) {
   if (!complete(tex, s)) return kIncomplete;

@@ -56,6 +56,16 @@ constexpr Qualifiers<typename Shader::Varyings> shaderQualifiers() {
   }
 }
 
+// Memory shared by the four invocations of one 2x2 quad and emptied for each quad: lookups
+// that depend only on the quad (texture() in texture/sample.hpp keeps each 2D lookup of the
+// quad there, computed once for all four lanes) go in it. Not GLSL; an implementation aid.
+struct QuadScratch {
+  static constexpr size_t kBytes = 1024;
+  alignas(16) unsigned char bytes[kBytes];
+  size_t used = 0;
+  unsigned lanes = 0xfu;  // the lanes that will run the shader (bit k: lane k); others are helpers
+};
+
 // The four pixels of a quad in the image's reading order: 0 top-left, 1 top-right,
 // 2 bottom-left, 3 bottom-right (window y grows upward, so "top" is y + 1). Derivatives
 // are coarse, one per quad, as llvmpipe computes them:
@@ -68,6 +78,7 @@ struct Fragment {
   bool frontFacing = true;   // gl_FrontFacing
   vec2 pointCoord{};         // gl_PointCoord (points only)
   bool discarded = false;
+  QuadScratch* scratch = nullptr;  // the quad's shared memory, when the rasterizer gives one
 
   const V& in() const { return (*quad)[size_t(lane)]; }
   const V& laneIn(int i) const { return (*quad)[size_t(i)]; }

@@ -7,6 +7,9 @@
 #include <cmath>
 #include <cstdint>
 #include <vector>
+#if defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
 
 #include "texel/image/image.hpp"
 #include "texel/math.hpp"
@@ -17,7 +20,11 @@ namespace texel {
 // ties to even as llvmpipe rounds them.
 inline uint8_t toUnorm8(float c) {
   c = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;  // also maps NaN to 0
+#if defined(__x86_64__)
+  return uint8_t(_mm_cvtss_si32(_mm_set_ss(c * 255.0f)));  // lrint's instruction, without the libm call
+#else
   return uint8_t(std::lrint(c * 255.0f));
+#endif
 }
 inline uint32_t packRGBA8(vec4 c) {
   return uint32_t(toUnorm8(c.r)) | uint32_t(toUnorm8(c.g)) << 8 | uint32_t(toUnorm8(c.b)) << 16 |

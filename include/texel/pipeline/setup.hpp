@@ -21,6 +21,10 @@
 
 #include "texel/pipeline/state.hpp"
 
+#if defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
+
 namespace texel::setup {
 
 inline constexpr int kSubPixelBits = 8;
@@ -58,7 +62,11 @@ inline int64_t toFixed(float v) {
   constexpr float kLimit = 536870912.0f;  // 2^29
   const float t = (v - 0.5f) * float(kOne);
   if (!(std::abs(t) < kLimit)) return t > 0.0f ? int64_t(kLimit) : (t < 0.0f ? -int64_t(kLimit) : 0);
+#if defined(__x86_64__)
+  return int64_t(_mm_cvtss_si64(_mm_set_ss(t))) + kHalf;  // llrint's instruction, without the libm call
+#else
   return int64_t(std::llrint(t)) + kHalf;
+#endif
 }
 
 inline int64_t floorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }

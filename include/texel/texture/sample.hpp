@@ -20,6 +20,7 @@
 // quad, one lambda per quad as llvmpipe computes it.
 #pragma once
 
+#include <cstring>
 #include <type_traits>
 
 #include "texel/pipeline/fragment.hpp"
@@ -70,10 +71,68 @@ ivec2 textureSize(const TextureCube& tex, int lod);
 vec2 textureQueryLod(const Texture2D& tex, const SamplerState& s, vec2 dPdx, vec2 dPdy);
 vec2 textureQueryLod(const TextureCube& tex, const SamplerState& s, vec3 direction, vec3 dPdx, vec3 dPdy);
 
+// --- a 2D lookup for the four lanes of a quad at once ---------------------------------------
+// out[k] == textureGrad(tex, s, c[k], c[1] - c[0], c[0] - c[2], bias) bit for bit (one
+// lambda per quad), with what the lanes share computed once; only the lanes in `lanes` (bit
+// k: lane k) are written.
+void textureQuad(const Texture2D& tex, const SamplerState& s, const vec2 c[4], float bias, vec4 out[4],
+                 unsigned lanes = 0xfu);
+
+namespace detail {
+
+// A quad's 2D lookup, kept in its QuadScratch: valid for a lane whose texture, sampler state,
+// bias and coordinates (its own and those of lanes 0-2, which give the derivatives) match bit
+// for bit, whatever the shader computed them from.
+struct QuadLookup2D {
+  const Texture2D* tex;
+  SamplerState state;
+  float bias;
+  vec2 c[4];
+  vec4 out[4];
+};
+
+inline bool sameBits(const void* a, const void* b, size_t n) { return std::memcmp(a, b, n) == 0; }
+
+// The lane's lookup from the quad's scratch, or all four computed now and kept. c[0..2] and
+// c[lane] are given; lane3(c[3]) fills in lane 3's coordinate when it is needed.
+template <class Lane3>
+vec4 quadLookup2D(const Texture2D& tex, const SamplerState& s, vec2 c[4], int lane, float bias, QuadScratch& scratch,
+                  Lane3&& lane3) {
+  auto* entries = reinterpret_cast<QuadLookup2D*>(scratch.bytes);
+  const size_t count = scratch.used / sizeof(QuadLookup2D);
+  for (size_t i = 0; i < count; ++i) {
+    const QuadLookup2D& e = entries[i];
+    if (sameBits(e.c, c, 3 * sizeof(vec2)) && sameBits(&e.c[lane], &c[lane], sizeof(vec2)) && e.tex == &tex &&
+        sameBits(&e.bias, &bias, sizeof bias) && sameBits(&e.state, &s, sizeof s))
+      return e.out[lane];
+  }
+  if (lane != 3 && (scratch.lanes & 8u)) lane3(c[3]);
+  vec4 out[4];
+  textureQuad(tex, s, c, bias, out, scratch.lanes | (1u << lane));
+  if (scratch.used + sizeof(QuadLookup2D) <= QuadScratch::kBytes) {
+    QuadLookup2D& e = entries[count];
+    e.tex = &tex;
+    std::memcpy(&e.state, &s, sizeof s);
+    e.bias = bias;
+    std::memcpy(e.c, c, sizeof e.c);
+    std::memcpy(e.out, out, sizeof e.out);
+    scratch.used += sizeof(QuadLookup2D);
+  }
+  return out[lane];
+}
+
+}  // namespace detail
+
 // --- in a fragment shader: derivatives from the 2x2 quad -----------------------------------
 // texture(tex, sampler, f, &Varyings::uv): the coordinate is a varying.
 template <class Tex, class V, class C>
 vec4 texture(const Tex& tex, const SamplerState& s, const Fragment<V>& f, C V::*coord, float bias = 0.0f) {
+  if constexpr (std::is_same_v<Tex, Texture2D> && std::is_same_v<C, vec2>) {
+    if (f.scratch) {
+      vec2 c[4] = {f.laneIn(0).*coord, f.laneIn(1).*coord, f.laneIn(2).*coord, f.laneIn(3).*coord};
+      return detail::quadLookup2D(tex, s, c, f.lane, bias, *f.scratch, [](vec2&) {});
+    }
+  }
   return textureGrad(tex, s, f.in().*coord, f.dFdx(coord), f.dFdy(coord), bias);
 }
 // texture(tex, sampler, f, [&](const Varyings& v) { return ...; }): the coordinate is any
@@ -81,9 +140,18 @@ vec4 texture(const Tex& tex, const SamplerState& s, const Fragment<V>& f, C V::*
 template <class Tex, class V, class Fn>
   requires std::is_invocable_v<Fn, const V&>
 vec4 texture(const Tex& tex, const SamplerState& s, const Fragment<V>& f, Fn&& coord, float bias = 0.0f) {
-  const auto c = coord(f.in());
-  return textureGrad(tex, s, c, coord(f.laneIn(1)) - coord(f.laneIn(0)), coord(f.laneIn(0)) - coord(f.laneIn(2)),
-                     bias);
+  using C = std::decay_t<std::invoke_result_t<Fn, const V&>>;
+  if constexpr (std::is_same_v<Tex, Texture2D> && std::is_same_v<C, vec2>) {
+    if (f.scratch) {  // lane 3's coordinate is needed only to compute the quad's lookups
+      vec2 c[4] = {coord(f.laneIn(0)), coord(f.laneIn(1)), coord(f.laneIn(2)), vec2(0)};
+      if (f.lane == 3) c[3] = coord(f.in());
+      return detail::quadLookup2D(tex, s, c, f.lane, bias, *f.scratch, [&](vec2& c3) { c3 = coord(f.laneIn(3)); });
+    }
+  }
+  // Each lane's coordinate once: lanes 0-2 give the derivatives, the fragment's lane its own.
+  const auto c0 = coord(f.laneIn(0)), c1 = coord(f.laneIn(1)), c2 = coord(f.laneIn(2));
+  const auto c = f.lane == 0 ? c0 : f.lane == 1 ? c1 : f.lane == 2 ? c2 : coord(f.in());
+  return textureGrad(tex, s, c, c1 - c0, c0 - c2, bias);
 }
 // textureQueryLod in a fragment shader.
 template <class V>

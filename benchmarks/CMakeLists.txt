@@ -1,0 +1,20 @@
+# benchmarks/: the Google Benchmark suite of the hot kernels (texel_benchmarks, behind
+# TEXEL_BUILD_BENCHMARKS, ON when libbenchmark-dev is found) and glbench, the four SCENES.md
+# scenes timed on Mesa's llvmpipe for scripts/perf-compare (when EGL and libOpenGL are found).
+find_package(benchmark QUIET)
+option(TEXEL_BUILD_BENCHMARKS "Build the Google Benchmark suite of the hot kernels" ${benchmark_FOUND})
+if(TEXEL_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(texel_benchmarks kernels.cpp)
+  target_link_libraries(texel_benchmarks PRIVATE texel benchmark::benchmark)
+  target_compile_options(texel_benchmarks PRIVATE ${TEXEL_WARNINGS})
+  set_target_properties(texel_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()
+
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL QUIET COMPONENTS EGL OpenGL)
+if(OpenGL_EGL_FOUND AND OpenGL_OpenGL_FOUND AND TARGET OpenGL::EGL AND TARGET OpenGL::OpenGL)
+  add_executable(glbench glbench.cpp)
+  target_link_libraries(glbench PRIVATE OpenGL::EGL OpenGL::OpenGL glm::glm)
+  set_target_properties(glbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()

@@ -1,0 +1,182 @@
+// Google Benchmark suite of texel's hot kernels: the edge walk (rasterizer), triangle
+// set-up, the vertex stage, and the sampler per filter mode and format, each on the SIMD
+// level TEXEL_SIMD selects (the default: the best the CPU has).
+//
+//   build/bin/texel_benchmarks [--benchmark_filter=Sample]
+// Figures, not tests: nothing here fails because the machine is slow.
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "texel/pipeline/draw.hpp"
+#include "texel/pipeline/simd.hpp"
+#include "texel/texture/sample.hpp"
+
+namespace texel {
+namespace {
+
+// --- the edge walk: a flat-coloured shader, so the rasterizer is what is timed -----------------
+struct Flat {
+  struct Uniforms {};
+  struct Varyings {
+    float shade;
+  };
+  static Varyings vertex(const Uniforms&, const VertexIn& in, VertexOut& gl) {
+    gl.position = in[0];
+    return {in[0].x};
+  }
+  static vec4 fragment(const Uniforms&, Fragment<Varyings>& f) { return vec4(f.in().shade, 0.5f, 0.25f, 1.0f); }
+};
+
+// n x n triangles over the viewport: big ones (n = 1) test the block walk, small ones set-up.
+std::vector<vec4> triangleGrid(int n) {
+  std::vector<vec4> p;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const float x0 = -1.0f + 2.0f * float(i) / float(n), x1 = -1.0f + 2.0f * float(i + 1) / float(n);
+      const float y0 = -1.0f + 2.0f * float(j) / float(n), y1 = -1.0f + 2.0f * float(j + 1) / float(n);
+      p.insert(p.end(), {vec4(x0, y0, 0, 1), vec4(x1, y0, 0, 1), vec4(x1, y1, 0, 1)});
+      p.insert(p.end(), {vec4(x0, y0, 0, 1), vec4(x1, y1, 0, 1), vec4(x0, y1, 0, 1)});
+    }
+  return p;
+}
+
+void BM_EdgeWalk(benchmark::State& state) {
+  const int n = int(state.range(0));
+  const std::vector<vec4> pos = triangleGrid(n);
+  VertexArray va;
+  va.setAttrib<vec4>(0, pos, 4);
+  Context ctx(1);
+  Framebuffer fb(1024, 1024);
+  DrawState st;
+  for (auto _ : state) draw<Flat>(ctx, fb, st, va, {}, DrawCall::arrays(0, pos.size()));
+  state.SetItemsProcessed(int64_t(state.iterations()) * 1024 * 1024);  // pixels
+  state.SetLabel(std::to_string(2 * n * n) + " triangles");
+}
+BENCHMARK(BM_EdgeWalk)->Arg(1)->Arg(16)->Arg(128)->Unit(benchmark::kMillisecond);
+
+// --- set-up: fixed point, edge functions, planes --------------------------------------------
+void BM_Setup(benchmark::State& state) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> u(0.0f, 1000.0f);
+  std::vector<setup::WindowVertex> v(3 * 1024);
+  const float varyings[4] = {0, 1, 2, 3};
+  for (auto& w : v) w = {u(rng), u(rng), 0.5f, 1.0f, varyings};
+  setup::Triangle<4> t;
+  for (auto _ : state)
+    for (size_t i = 0; i < v.size(); i += 3)
+      benchmark::DoNotOptimize(setup::triangle<4>(v[i], v[i + 1], v[i + 2], varyings, CullFace::None, FrontFace::CCW,
+                                                  0, 0, 1024, 1024, t));
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(v.size() / 3));
+}
+BENCHMARK(BM_Setup);
+
+// --- the vertex stage: fetch (float attributes) and a transform ----------------------------
+void BM_VertexStage(benchmark::State& state) {
+  const size_t n = 65536;
+  std::vector<float> data(n * 8);
+  for (size_t i = 0; i < data.size(); ++i) data[i] = float(i % 97) * 0.01f;
+  VertexArray va;
+  va.setAttrib<float>(0, data, 3, AttribType::Float, false, 32, 0);
+  va.setAttrib<float>(1, data, 3, AttribType::Float, false, 32, 12);
+  va.setAttrib<float>(2, data, 2, AttribType::Float, false, 32, 24);
+  const mat4 m = perspective(60.0f, 16.0f / 9.0f, 0.1f, 100.0f);
+  for (auto _ : state) {
+    VertexIn in;
+    vec4 sum(0);
+    for (uint32_t i = 0; i < n; ++i) {
+      va.fetch(i, in);
+      sum += m * vec4(vec3(in[0]), 1.0f);
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
+}
+BENCHMARK(BM_VertexStage);
+
+// --- the sampler: per filter mode and format -------------------------------------------------
+Texture2D makeTexture(InternalFormat format) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> c(0.0f, 1.0f);
+  std::vector<vec4> rgba(256 * 256);
+  for (vec4& v : rgba) v = vec4(c(rng), c(rng), c(rng), 1.0f);
+  Texture2D tex(format);
+  tex.setLevel(0, 256, 256, rgba);
+  tex.generateMipmaps();
+  return tex;
+}
+
+const char* const kFilterNames[] = {"nearest", "linear", "trilinear", "aniso8", "ewa"};
+const InternalFormat kFormats[] = {InternalFormat::RGBA8, InternalFormat::R8, InternalFormat::SRGB8_ALPHA8,
+                                   InternalFormat::RGBA16F};
+
+SamplerState makeSampler(int filter) {
+  SamplerState s;
+  s.minFilter = filter == 0 ? MinFilter::Nearest : filter == 1 ? MinFilter::Linear
+                : filter == 4                   ? MinFilter::EWA
+                                                : MinFilter::LinearMipmapLinear;
+  s.magFilter = filter == 0 ? MagFilter::Nearest : MagFilter::Linear;
+  if (filter == 3) s.maxAnisotropy = 8.0f;
+  return s;
+}
+
+// Quads of a minified, rotated plane: each lookup as a fragment shader's texture() makes it.
+void BM_Sample2D(benchmark::State& state) {
+  const int filter = int(state.range(0));
+  const Texture2D tex = makeTexture(kFormats[state.range(1)]);
+  const SamplerState s = makeSampler(filter);
+  const vec2 dx(0.011f, 0.004f), dy(-0.002f, 0.017f);
+  for (auto _ : state) {
+    vec4 sum(0);
+    for (int q = 0; q < 1024; ++q) {
+      const vec2 at(float(q) * 0.0137f, float(q) * 0.0071f);
+      const vec2 c[4] = {at, at + dx, at - dy, at + dx - dy};
+      vec4 out[4];
+      textureQuad(tex, s, c, 0.0f, out);
+      sum += out[0] + out[1] + out[2] + out[3];
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * 4096);  // lookups
+  state.SetLabel(std::string(kFilterNames[filter]) + " " + formatInfo(kFormats[state.range(1)]).name + " " +
+                 simd::name(simd::active()));
+}
+BENCHMARK(BM_Sample2D)->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1, 2, 3}});
+
+// One lane at a time (textureGrad), the reference the quad path must equal.
+void BM_Sample2DPerLane(benchmark::State& state) {
+  const Texture2D tex = makeTexture(InternalFormat::RGBA8);
+  const SamplerState s = makeSampler(2);
+  const vec2 dx(0.011f, 0.004f), dy(-0.002f, 0.017f);
+  for (auto _ : state) {
+    vec4 sum(0);
+    for (int q = 0; q < 4096; ++q) sum += textureGrad(tex, s, vec2(float(q) * 0.0137f, float(q) * 0.0071f), dx, dy);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * 4096);
+}
+BENCHMARK(BM_Sample2DPerLane);
+
+void BM_SampleCube(benchmark::State& state) {
+  std::vector<vec4> rgba(6 * 128 * 128, vec4(0.5f, 0.25f, 0.75f, 1.0f));
+  TextureCube cube;
+  cube.setLevel(0, 128, rgba);
+  cube.generateMipmaps();
+  const SamplerState s;
+  for (auto _ : state) {
+    vec4 sum(0);
+    for (int q = 0; q < 4096; ++q) {
+      const float a = float(q) * 0.0031f;
+      sum += textureGrad(cube, s, vec3(std::cos(a), 0.3f, std::sin(a)), vec3(0.003f, 0, 0), vec3(0, 0.003f, 0));
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * 4096);
+}
+BENCHMARK(BM_SampleCube);
+
+}  // namespace
+}  // namespace texel
+
+BENCHMARK_MAIN();

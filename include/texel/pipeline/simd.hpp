@@ -1,0 +1,31 @@
+// texel/pipeline/simd.hpp — which instruction set the hot kernels run on, chosen at run time.
+//
+// The library is compiled for the baseline x86-64 (or any other) target; the kernels that
+// have AVX2 or AVX-512 versions carry them as functions compiled with
+// __attribute__((target(...))) and are picked by the CPU's features (__builtin_cpu_supports).
+// Every version performs the same IEEE operations in the same order (no FMA contraction), so
+// the pictures are bit-identical whichever runs; the scalar one is the readable reference.
+//
+// TEXEL_SIMD=scalar|avx2|avx512 in the environment forces a level (capped by the CPU);
+// setLevel() does the same from code (tests).
+#pragma once
+
+#include <atomic>
+
+namespace texel::simd {
+
+enum class Level { Scalar = 0, AVX2 = 1, AVX512 = 2 };
+
+namespace detail {
+extern std::atomic<int> gActive;  // set from TEXEL_SIMD and the CPU before main, by setLevel after
+}
+
+// The best level this CPU runs (Scalar off x86-64).
+Level supported();
+// The level the kernels use now: TEXEL_SIMD if set, else supported().
+inline Level active() { return Level(detail::gActive.load(std::memory_order_relaxed)); }
+// Forces a level (capped by supported()); returns the level now active.
+Level setLevel(Level level);
+const char* name(Level level);
+
+}  // namespace texel::simd

@@ -1,0 +1,59 @@
+// src/texture/filter_rgba8.hpp — the bilinear filter of RGBA8 texels (eq. 8.10, 8.11), the
+// sampler's innermost kernel, with a scalar reference and AVX2 / AVX-512 versions chosen at
+// run time (texel/pipeline/simd.hpp). All three give the same bits: each texel is decoded as
+// c / 255 (§2.3.5), weighted, and the four weighted texels are summed in the same order,
+//   tau = w00 t00 + w10 t10 + w01 t01 + w11 t11,
+//   w00 = (1 - a)(1 - b), w10 = a (1 - b), w01 = (1 - a) b, w11 = a b.
+#pragma once
+
+#include <cstdint>
+
+#include "texel/math.hpp"
+#include "texel/pipeline/simd.hpp"
+
+namespace texel::filter {
+
+// One RGBA8 texel (R in the low byte) as UNORM floats.
+inline vec4 decodeRgba8(uint32_t p) {
+  return vec4(float(p & 0xff), float((p >> 8) & 0xff), float((p >> 16) & 0xff), float(p >> 24)) * (1.0f / 255.0f);
+}
+
+// texels: t00, t10, t01, t11 (i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1); a, b: the
+// fractions along i and j.
+vec4 bilinearRgba8Scalar(const uint32_t texels[4], float a, float b);
+vec4 bilinearRgba8Avx2(const uint32_t texels[4], float a, float b);
+vec4 bilinearRgba8Avx512(const uint32_t texels[4], float a, float b);
+
+// The footprints of the lanes in `lanes` (bit k: lane k) of a quad at once: texels[4k..4k+3],
+// a[k], b[k] -> out[k], each exactly bilinearRgba8(texels + 4k, a[k], b[k]).
+void bilinearQuadRgba8Scalar(const uint32_t texels[16], const float a[4], const float b[4], unsigned lanes,
+                             vec4 out[4]);
+void bilinearQuadRgba8Avx2(const uint32_t texels[16], const float a[4], const float b[4], unsigned lanes,
+                           vec4 out[4]);
+void bilinearQuadRgba8Avx512(const uint32_t texels[16], const float a[4], const float b[4], unsigned lanes,
+                             vec4 out[4]);
+
+inline void bilinearQuadRgba8(const uint32_t texels[16], const float a[4], const float b[4], unsigned lanes,
+                              vec4 out[4]) {
+#if defined(__x86_64__)
+  switch (simd::active()) {
+    case simd::Level::AVX512: return bilinearQuadRgba8Avx512(texels, a, b, lanes, out);
+    case simd::Level::AVX2: return bilinearQuadRgba8Avx2(texels, a, b, lanes, out);
+    case simd::Level::Scalar: break;
+  }
+#endif
+  bilinearQuadRgba8Scalar(texels, a, b, lanes, out);
+}
+
+inline vec4 bilinearRgba8(const uint32_t texels[4], float a, float b) {
+#if defined(__x86_64__)
+  switch (simd::active()) {
+    case simd::Level::AVX512: return bilinearRgba8Avx512(texels, a, b);
+    case simd::Level::AVX2: return bilinearRgba8Avx2(texels, a, b);
+    case simd::Level::Scalar: break;
+  }
+#endif
+  return bilinearRgba8Scalar(texels, a, b);
+}
+
+}  // namespace texel::filter

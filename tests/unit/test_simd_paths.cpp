@@ -1,0 +1,120 @@
+// The SIMD paths give the scalar path's pictures bit for bit (texel/pipeline/simd.hpp), and
+// the quad-at-once texture lookups (textureQuad, used by texture() in a fragment shader) give
+// exactly what each lane's textureGrad gives.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "texel/pipeline/simd.hpp"
+#include "texel/scene/bench_scenes.hpp"
+#include "texel/texture/sample.hpp"
+
+namespace texel {
+namespace {
+
+// Restores the level the test started with.
+struct LevelGuard {
+  simd::Level saved = simd::active();
+  ~LevelGuard() { simd::setLevel(saved); }
+};
+
+std::vector<uint32_t> renderScene(const std::string& name, int w, int h, int threads) {
+  const auto scene = makeBenchScene(name);
+  Context ctx(threads);
+  Framebuffer fb(w, h);
+  scene->frame(ctx, fb);
+  std::vector<uint32_t> pixels;
+  for (int y = 0; y < h; ++y) pixels.insert(pixels.end(), fb.colorRow(y), fb.colorRow(y) + w);
+  return pixels;
+}
+
+TEST(SimdPaths, LevelsAreCappedByTheCpu) {
+  LevelGuard guard;
+  EXPECT_EQ(simd::setLevel(simd::Level::Scalar), simd::Level::Scalar);
+  EXPECT_EQ(simd::active(), simd::Level::Scalar);
+  EXPECT_LE(int(simd::setLevel(simd::Level::AVX512)), int(simd::supported()));
+  EXPECT_STREQ(simd::name(simd::Level::AVX2), "avx2");
+}
+
+TEST(SimdPaths, BenchScenesAreBitIdenticalOnEveryLevel) {
+  LevelGuard guard;
+  for (const std::string& name : benchSceneNames()) {
+    simd::setLevel(simd::Level::Scalar);
+    const std::vector<uint32_t> reference = renderScene(name, 333, 187, 2);  // partial tiles
+    for (simd::Level level : {simd::Level::AVX2, simd::Level::AVX512}) {
+      if (int(level) > int(simd::supported())) continue;
+      simd::setLevel(level);
+      const std::vector<uint32_t> pixels = renderScene(name, 333, 187, 2);
+      size_t differ = 0;
+      for (size_t i = 0; i < pixels.size(); ++i) differ += pixels[i] != reference[i];
+      EXPECT_EQ(differ, 0u) << name << " on " << simd::name(level);
+    }
+  }
+}
+
+bool sameBits(vec4 a, vec4 b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// A small mipmapped texture with texels of every value, in the given format.
+Texture2D randomTexture(std::mt19937& rng, int w, int h, InternalFormat format) {
+  std::uniform_real_distribution<float> c(0.0f, 1.0f);
+  std::vector<vec4> rgba(size_t(w) * size_t(h));
+  for (vec4& v : rgba) v = vec4(c(rng), c(rng), c(rng), c(rng));
+  Texture2D tex(format);
+  tex.setLevel(0, w, h, rgba);
+  tex.generateMipmaps();
+  return tex;
+}
+
+TEST(SimdPaths, QuadLookupsEqualEachLanesTextureGrad) {
+  LevelGuard guard;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> coord(-2.0f, 3.0f), spread(-0.2f, 0.2f), tiny(-0.002f, 0.002f);
+  const Texture2D textures[] = {randomTexture(rng, 64, 64, InternalFormat::RGBA8),
+                                randomTexture(rng, 37, 20, InternalFormat::RGBA8),
+                                randomTexture(rng, 32, 16, InternalFormat::SRGB8_ALPHA8),
+                                randomTexture(rng, 16, 16, InternalFormat::RGBA16F)};
+  std::vector<SamplerState> states;
+  for (Wrap wrap : {Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::ClampToBorder, Wrap::MirrorClampToEdge})
+    for (MinFilter min : {MinFilter::Nearest, MinFilter::Linear, MinFilter::NearestMipmapNearest,
+                          MinFilter::LinearMipmapNearest, MinFilter::NearestMipmapLinear, MinFilter::LinearMipmapLinear,
+                          MinFilter::EWA}) {
+      SamplerState s;
+      s.wrapS = wrap;
+      s.wrapT = wrap == Wrap::Repeat ? Wrap::ClampToEdge : wrap;
+      s.minFilter = min;
+      s.magFilter = min == MinFilter::Nearest ? MagFilter::Nearest : MagFilter::Linear;
+      s.borderColor = vec4(0.25f, 0.5f, 0.75f, 1.0f);
+      states.push_back(s);
+      s.maxAnisotropy = 4.0f;
+      s.lodBias = 0.3f;
+      states.push_back(s);
+    }
+  for (simd::Level level : {simd::Level::Scalar, simd::Level::AVX2, simd::Level::AVX512}) {
+    if (int(level) > int(simd::supported())) continue;
+    simd::setLevel(level);
+    for (const Texture2D& tex : textures)
+      for (const SamplerState& s : states)
+        for (int trial = 0; trial < 40; ++trial) {
+          const vec2 at(coord(rng), coord(rng));
+          const bool magnify = trial % 4 == 0;
+          const vec2 dx = magnify ? vec2(tiny(rng), tiny(rng)) : vec2(spread(rng), spread(rng));
+          const vec2 dy = magnify ? vec2(tiny(rng), tiny(rng)) : vec2(spread(rng), spread(rng));
+          // Lanes in reading order: 0 top-left, 1 top-right, 2 bottom-left, 3 bottom-right.
+          const vec2 c[4] = {at, at + dx, at - dy, at + dx - dy + vec2(tiny(rng), tiny(rng))};
+          const float bias = trial % 3 == 0 ? 0.0f : spread(rng) * 5.0f;
+          vec4 out[4];
+          textureQuad(tex, s, c, bias, out);
+          for (int k = 0; k < 4; ++k) {
+            const vec4 expected = textureGrad(tex, s, c[k], c[1] - c[0], c[0] - c[2], bias);
+            ASSERT_TRUE(sameBits(out[k], expected))
+                << simd::name(level) << " lane " << k << " format " << formatInfo(tex.format()).name << " trial "
+                << trial;
+          }
+        }
+  }
+}
+
+}  // namespace
+}  // namespace texel
