@@ -3,8 +3,9 @@
 // set-up untimed, warm-up frames, then N frames of glClear + one glDrawElements + glFinish on
 // the steady clock, and the median. The anchor of docs/performance.md (scripts/perf-compare).
 //
-//   glbench SCENE [--size WxH] [--frames N] [--warmup N]     (threads: LP_NUM_THREADS)
+//   glbench SCENE [--size WxH] [--frames N] [--warmup N] [--png OUT.png]   (threads: LP_NUM_THREADS)
 //   -> RESULT scene=... size=WxH threads=N frames=N median_ms=... fps=... mpix_per_s=...
+// --png writes the last frame (row 0 = top), to check it against shared/bench/ref/.
 #define GL_GLEXT_PROTOTYPES 1
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -21,6 +22,9 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb/stb_image_write.h>
+
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -342,10 +346,12 @@ int run(int argc, char** argv) {
   if (argc < 2) fail("usage: glbench SCENE [--size WxH] [--frames N] [--warmup N]");
   const std::string name = argv[1];
   int w = 1920, h = 1080, frames = 20, warmup = 1;
+  std::string png;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--size" && std::sscanf(value.c_str(), "%dx%d", &w, &h) == 2) continue;
-    if (flag == "--frames") frames = std::max(1, std::atoi(value.c_str()));
+    if (flag == "--png") png = value;
+    else if (flag == "--frames") frames = std::max(1, std::atoi(value.c_str()));
     else if (flag == "--warmup") warmup = std::max(0, std::atoi(value.c_str()));
     else fail("bad option " + flag);
   }
@@ -389,6 +395,13 @@ int run(int argc, char** argv) {
   }
   std::sort(ms.begin(), ms.end());
   const double median = frames % 2 ? ms[size_t(frames / 2)] : 0.5 * (ms[size_t(frames / 2 - 1)] + ms[size_t(frames / 2)]);
+  if (!png.empty()) {
+    std::vector<unsigned char> pixels(size_t(w) * size_t(h) * 4), flipped(pixels.size());
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    for (int y = 0; y < h; ++y)
+      std::memcpy(&flipped[size_t(y) * size_t(w) * 4], &pixels[size_t(h - 1 - y) * size_t(w) * 4], size_t(w) * 4);
+    if (!stbi_write_png(png.c_str(), w, h, 4, flipped.data(), w * 4)) fail("cannot write " + png);
+  }
   const char* threads = std::getenv("LP_NUM_THREADS");
   std::printf("RESULT scene=%s size=%dx%d threads=%s frames=%d median_ms=%.3f fps=%.2f mpix_per_s=%.2f\n", name.c_str(), w,
               h, threads ? threads : "default", frames, median, 1000.0 / median, double(w) * double(h) / (median * 1000.0));

@@ -3,11 +3,12 @@
 // several times faster than stb_image_write's encoder on rendered pictures, with files of
 // about the same size.
 //
-// The zlib stream (RFC 1950) is deflated in pieces on all cores, as pigz does: each piece
-// of kPiece bytes is raw deflate (RFC 1951) ending on a byte boundary (Z_SYNC_FLUSH; the
-// last one with Z_FINISH), the pieces are concatenated behind one zlib header, and the
-// Adler-32 of the whole is combined from the pieces'. The pieces do not depend on the
-// thread count, so neither do the file's bytes.
+// The rows are filtered and deflated in pieces on all cores, as pigz does: each piece (whole
+// rows, about kPiece bytes) is raw deflate (RFC 1951) ending on a byte boundary
+// (Z_SYNC_FLUSH; the last one with Z_FINISH), the pieces are concatenated behind one zlib
+// header, and the Adler-32 of the whole is combined from the pieces'. The pieces do not
+// depend on the thread count, so neither do the file's bytes; no buffer of the whole
+// filtered picture is needed.
 #include <algorithm>
 #include <atomic>
 #include <cstring>
@@ -36,34 +37,52 @@ void chunk(std::vector<unsigned char>& out, const char type[4], const unsigned c
   put32(out, uint32_t(crc32(0L, out.data() + start, uInt(size + 4))));
 }
 
-constexpr size_t kPiece = size_t(1) << 20;  // bytes of filtered rows per deflated piece
+constexpr size_t kPiece = size_t(1) << 20;  // about this many bytes of filtered rows per piece
 constexpr int kLevel = 2;
 
-// The zlib stream of `raw`: the header, the pieces, the Adler-32 (RFC 1950).
-std::vector<unsigned char> deflatePieces(const std::vector<unsigned char>& raw) {
-  const size_t pieces = std::max<size_t>(1, (raw.size() + kPiece - 1) / kPiece);
+// Filter type 1 (Sub) of row y into dst (1 + rowBytes bytes): each byte minus the byte one
+// pixel to its left.
+void filterRow(const Image& image, int y, unsigned char* dst) {
+  const size_t n = size_t(image.channels()), rowBytes = image.rowBytes();
+  const uint8_t* src = image.row(y);
+  dst[0] = 1;
+  std::memcpy(dst + 1, src, n);
+  for (size_t i = n; i < rowBytes; ++i) dst[1 + i] = (unsigned char)(src[i] - src[i - n]);
+}
+
+// The zlib stream of the filtered rows (RFC 1950): the header, the pieces — each a run of
+// whole rows, filtered and deflated by one worker — and the Adler-32 combined from theirs.
+std::vector<unsigned char> deflateRows(const Image& image) {
+  const size_t stride = image.rowBytes() + 1, height = size_t(image.height());
+  const size_t rowsPerPiece = std::max<size_t>(1, kPiece / stride);
+  const size_t pieces = std::max<size_t>(1, (height + rowsPerPiece - 1) / rowsPerPiece);
   std::vector<std::vector<unsigned char>> packed(pieces);
   std::vector<uLong> adler(pieces);
+  std::vector<size_t> bytes(pieces);
   std::atomic<size_t> next{0};
   std::atomic<bool> failed{false};
   auto work = [&] {
+    std::vector<unsigned char> raw;
     for (size_t i; (i = next.fetch_add(1)) < pieces;) {
-      const size_t begin = i * kPiece, size = std::min(kPiece, raw.size() - begin);
+      const size_t y0 = i * rowsPerPiece, y1 = std::min(height, y0 + rowsPerPiece);
+      raw.resize((y1 - y0) * stride);
+      for (size_t y = y0; y < y1; ++y) filterRow(image, int(y), &raw[(y - y0) * stride]);
       z_stream z{};
       if (deflateInit2(&z, kLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
         failed = true;
         return;
       }
-      packed[i].resize(deflateBound(&z, uLong(size)) + 16);
-      z.next_in = const_cast<Bytef*>(raw.data() + begin);
-      z.avail_in = uInt(size);
+      packed[i].resize(deflateBound(&z, uLong(raw.size())) + 16);
+      z.next_in = raw.data();
+      z.avail_in = uInt(raw.size());
       z.next_out = packed[i].data();
       z.avail_out = uInt(packed[i].size());
-      const int rc = deflate(&z, i + 1 == pieces ? Z_FINISH : Z_SYNC_FLUSH);
+      const int rc = deflate(&z, i + 1 == pieces ? Z_FINISH : Z_SYNC_FLUSH);  // the last piece ends the stream
       if ((i + 1 == pieces ? rc != Z_STREAM_END : rc != Z_OK) || z.avail_in != 0) failed = true;
       packed[i].resize(z.total_out);
       deflateEnd(&z);
-      adler[i] = adler32(adler32(0L, nullptr, 0), raw.data() + begin, uInt(size));
+      adler[i] = adler32(adler32(0L, nullptr, 0), raw.data(), uInt(raw.size()));
+      bytes[i] = raw.size();
     }
   };
   const size_t threads = std::min<size_t>(pieces, std::max(1u, std::thread::hardware_concurrency()));
@@ -77,7 +96,7 @@ std::vector<unsigned char> deflatePieces(const std::vector<unsigned char>& raw) 
   uLong sum = adler32(0L, nullptr, 0);
   for (size_t i = 0; i < pieces; ++i) {
     out.insert(out.end(), packed[i].begin(), packed[i].end());
-    sum = adler32_combine(sum, adler[i], z_off_t(std::min(kPiece, raw.size() - i * kPiece)));
+    sum = adler32_combine(sum, adler[i], z_off_t(bytes[i]));
   }
   put32(out, uint32_t(sum));
   return out;
@@ -88,17 +107,7 @@ std::vector<unsigned char> deflatePieces(const std::vector<unsigned char>& raw) 
 std::vector<unsigned char> encodePng(const Image& image) {
   if (image.type() != ComponentType::UInt8) throw Error("PNG output needs an 8-bit image");
   const int w = image.width(), h = image.height(), n = image.channels();
-  const size_t rowBytes = image.rowBytes();
-  // Filter type 1 (Sub): each byte minus the byte one pixel to its left.
-  std::vector<unsigned char> raw((rowBytes + 1) * size_t(h));
-  for (int y = 0; y < h; ++y) {
-    unsigned char* dst = &raw[size_t(y) * (rowBytes + 1)];
-    const uint8_t* src = image.row(y);
-    dst[0] = 1;
-    std::memcpy(dst + 1, src, size_t(n));
-    for (size_t i = size_t(n); i < rowBytes; ++i) dst[1 + i] = (unsigned char)(src[i] - src[i - size_t(n)]);
-  }
-  const std::vector<unsigned char> packed = deflatePieces(raw);
+  const std::vector<unsigned char> packed = deflateRows(image);
 
   std::vector<unsigned char> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   unsigned char ihdr[13];

@@ -257,6 +257,27 @@ float periodicFbm(vec2 p, ivec2 period, int octaves, float gain, unsigned seed) 
   return norm > 0.0f ? sum / norm : 0.0f;
 }
 
+// A tangent-space normal map of hemispherical domes, one per grid cell: within radius R of
+// a cell's centre the unit sphere's normal (dx / R, dy / R, sqrt(1 - (r / R)^2)), elsewhere
+// (0, 0, 1); stored as (n + 1) / 2 with +y along +t (the generator's rows), the OpenGL/glTF
+// convention the normal-map shader reads.
+Image domes(const ProceduralParams& p) {
+  Image image(p.width, p.height, 4);
+  const float cell = float(p.width) / float(p.squares), R = 0.42f;
+  for (int y = 0; y < p.height; ++y)
+    for (int x = 0; x < p.width; ++x) {
+      const float cx = (float(x) + 0.5f) / cell, cy = (float(y) + 0.5f) / cell;
+      const vec2 d(cx - std::floor(cx) - 0.5f, cy - std::floor(cy) - 0.5f);
+      const float r = length(d);
+      vec3 n(0, 0, 1);
+      if (r < R) n = vec3(d / R, std::sqrt(std::max(0.0f, 1.0f - (r / R) * (r / R))));
+      uint8_t* px = image.pixel8(x, y);
+      for (int c = 0; c < 3; ++c) px[c] = to8(0.5f * n[c] + 0.5f);
+      px[3] = 255;
+    }
+  return image;
+}
+
 const std::vector<ProceduralInfo>& proceduralImages() {
   static const std::vector<ProceduralInfo> infos = {
       {"checker", "two-colour checkerboard", false, {"size", "squares", "colors"}, {256, 256}, 2},
@@ -272,6 +293,8 @@ const std::vector<ProceduralInfo>& proceduralImages() {
        {256, 256}, 2},
       {"brick-height", "the brick wall as a height map: bricks 1, mortar 0", true, {"size", "bricks", "mortar"},
        {256, 256}, 0},
+      {"domes", "a tangent-space normal map of a grid of hemispherical domes (for the normal-map shader)", false,
+       {"size", "squares"}, {256, 256}, 0},
       {"ramp", "a linear ramp from `from` to `to` along u or v", true, {"size", "axis", "from", "to"}, {256, 256}, 0},
       {"marble", "veined marble", false, {"size", "seed", "colors", "scale", "turbulence"}, {256, 256}, 2},
       {"wood", "wood rings about the image centre", false, {"size", "seed", "colors", "rings", "turbulence", "scale"},
@@ -318,6 +341,7 @@ Image makeProcedural(const std::string& name, const ProceduralParams& given) {
   if (name == "bricks") return bricks(p);
   if (name == "brick-height") return brickHeight(p);
   if (name == "ramp") return ramp(p);
+  if (name == "domes") return domes(p);
   if (name == "marble") return marble(p);
   return wood(p);
 }

@@ -66,6 +66,7 @@ const std::vector<GalleryEntry>& galleryEntries() {
       sceneEntry(kDeck3, "silhouette"),
       sceneEntry(kDeck3, "bump-quad"),
       sceneEntry(kDeck3, "bump-vs-displacement"),
+      sceneEntry(kDeck3, "normal-map"),
       sceneEntry(kDeck3, "emboss"),
   };
   return entries;

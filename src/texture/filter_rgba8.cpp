@@ -27,6 +27,36 @@ void bilinearQuadRgba8Scalar(const uint32_t texels[16], const float a[4], const 
 
 #if defined(__x86_64__)
 
+// One footprint: two texels per 256-bit register, (t00, t10) and (t01, t11). The AVX-512
+// level runs the same instructions (EVEX-encoded): a 512-bit register holding all four
+// texels was measured slower (the cross-lane extracts of the sum, the wide unit's clock).
+#define TEXEL_BILINEAR_RGBA8                                                                                   \
+  const float w00 = (1 - a) * (1 - b), w10 = a * (1 - b), w01 = (1 - a) * b, w11 = a * b;                     \
+  const __m128i px = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t));                                    \
+  const __m256 k = _mm256_set1_ps(1.0f / 255.0f);                                                             \
+  const __m256 top = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(px)), k);                          \
+  const __m256 bottom = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_srli_si128(px, 8))), k);    \
+  const __m256 wt = _mm256_setr_ps(w00, w00, w00, w00, w10, w10, w10, w10);                                   \
+  const __m256 wb = _mm256_setr_ps(w01, w01, w01, w01, w11, w11, w11, w11);                                   \
+  const __m256 pt = _mm256_mul_ps(top, wt), pb = _mm256_mul_ps(bottom, wb);                                   \
+  __m128 sum = _mm_add_ps(_mm256_castps256_ps128(pt), _mm256_extractf128_ps(pt, 1));                          \
+  sum = _mm_add_ps(sum, _mm256_castps256_ps128(pb));                                                          \
+  sum = _mm_add_ps(sum, _mm256_extractf128_ps(pb, 1));                                                        \
+  vec4 out;                                                                                                   \
+  _mm_storeu_ps(&out.x, sum);                                                                                 \
+  return out;
+
+__attribute__((target("avx2"))) vec4 bilinearRgba8Avx2(const uint32_t t[4], float a, float b) {
+  TEXEL_BILINEAR_RGBA8
+}
+
+__attribute__((target("avx512f,avx512bw,avx512vl"))) vec4 bilinearRgba8Avx512(const uint32_t t[4], float a,
+                                                                               float b) {
+  TEXEL_BILINEAR_RGBA8
+}
+
+#undef TEXEL_BILINEAR_RGBA8
+
 __attribute__((target("avx2"))) void bilinearQuadRgba8Avx2(const uint32_t texels[16], const float a[4],
                                                             const float b[4], unsigned lanes, vec4 out[4]) {
   for (int k = 0; k < 4; ++k)
@@ -40,41 +70,76 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) void bilinearQuadRgba8Avx51
     if (lanes & (1u << k)) out[k] = bilinearRgba8Avx512(texels + 4 * k, a[k], b[k]);
 }
 
-__attribute__((target("avx2"))) vec4 bilinearRgba8Avx2(const uint32_t t[4], float a, float b) {
-  const float w00 = (1 - a) * (1 - b), w10 = a * (1 - b), w01 = (1 - a) * b, w11 = a * b;
-  const __m128i px = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t));
-  const __m256 k = _mm256_set1_ps(1.0f / 255.0f);
-  // Two texels per register, each channel a float: (t00, t10) and (t01, t11).
-  const __m256 top = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(px)), k);
-  const __m256 bottom = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_srli_si128(px, 8))), k);
-  const __m256 wt = _mm256_setr_ps(w00, w00, w00, w00, w10, w10, w10, w10);
-  const __m256 wb = _mm256_setr_ps(w01, w01, w01, w01, w11, w11, w11, w11);
-  const __m256 pt = _mm256_mul_ps(top, wt), pb = _mm256_mul_ps(bottom, wb);
-  __m128 sum = _mm_add_ps(_mm256_castps256_ps128(pt), _mm256_extractf128_ps(pt, 1));
-  sum = _mm_add_ps(sum, _mm256_castps256_ps128(pb));
-  sum = _mm_add_ps(sum, _mm256_extractf128_ps(pb, 1));
-  vec4 out;
-  _mm_storeu_ps(&out.x, sum);
-  return out;
+// The body of bilinearQuadRepeatPow2 for both AVX targets (the same instructions; AVX-512
+// only encodes them differently). Four lanes across each register.
+#define TEXEL_BILINEAR_QUAD_REPEAT_POW2                                                                        \
+  const __m128 cx = _mm_setr_ps(c[0].x, c[1].x, c[2].x, c[3].x), cy = _mm_setr_ps(c[0].y, c[1].y, c[2].y, c[3].y); \
+  const __m128 half = _mm_set1_ps(0.5f);                                                                      \
+  const __m128 x = _mm_sub_ps(_mm_mul_ps(cx, _mm_set1_ps(float(width))), half);                               \
+  const __m128 y = _mm_sub_ps(_mm_mul_ps(cy, _mm_set1_ps(float(height))), half);                              \
+  /* floorToInt's range, |x| < 2^30 (false for NaN), on every lane that runs */                               \
+  const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff)), range = _mm_set1_ps(1073741824.0f);    \
+  const int inRange = _mm_movemask_ps(_mm_and_ps(_mm_cmplt_ps(_mm_and_ps(x, absMask), range),                 \
+                                                 _mm_cmplt_ps(_mm_and_ps(y, absMask), range)));               \
+  if ((unsigned(inRange) & lanes) != lanes) return false;                                                      \
+  /* floor: truncate, then step down where that went up (x < float(int(x))) */                               \
+  const __m128i tx = _mm_cvttps_epi32(x), ty = _mm_cvttps_epi32(y);                                           \
+  const __m128i i0 = _mm_add_epi32(tx, _mm_castps_si128(_mm_cmplt_ps(x, _mm_cvtepi32_ps(tx))));               \
+  const __m128i j0 = _mm_add_epi32(ty, _mm_castps_si128(_mm_cmplt_ps(y, _mm_cvtepi32_ps(ty))));               \
+  /* fracOf: x - floor(x) where it lies in [0, 1), else 0 */                                                  \
+  const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps();                                              \
+  __m128 a = _mm_sub_ps(x, _mm_cvtepi32_ps(i0)), b = _mm_sub_ps(y, _mm_cvtepi32_ps(j0));                      \
+  a = _mm_and_ps(a, _mm_and_ps(_mm_cmpge_ps(a, zero), _mm_cmplt_ps(a, one)));                                 \
+  b = _mm_and_ps(b, _mm_and_ps(_mm_cmpge_ps(b, zero), _mm_cmplt_ps(b, one)));                                 \
+  /* GL_REPEAT on a power of two: a mask; then the four texels of each footprint */                           \
+  const __m128i mx = _mm_set1_epi32(width - 1), my = _mm_set1_epi32(height - 1), w = _mm_set1_epi32(width);    \
+  const __m128i ones = _mm_set1_epi32(1);                                                                     \
+  const __m128i ia = _mm_and_si128(i0, mx), ib = _mm_and_si128(_mm_add_epi32(i0, ones), mx);                   \
+  const __m128i ra = _mm_mullo_epi32(_mm_and_si128(j0, my), w);                                               \
+  const __m128i rb = _mm_mullo_epi32(_mm_and_si128(_mm_add_epi32(j0, ones), my), w);                          \
+  const int* base = reinterpret_cast<const int*>(texels);                                                     \
+  const __m128i t00 = _mm_i32gather_epi32(base, _mm_add_epi32(ra, ia), 4);                                    \
+  const __m128i t10 = _mm_i32gather_epi32(base, _mm_add_epi32(ra, ib), 4);                                    \
+  const __m128i t01 = _mm_i32gather_epi32(base, _mm_add_epi32(rb, ia), 4);                                    \
+  const __m128i t11 = _mm_i32gather_epi32(base, _mm_add_epi32(rb, ib), 4);                                    \
+  /* the weights and, channel by channel, the sum in bilinearRgba8's order */                                 \
+  const __m128 na = _mm_sub_ps(one, a), nb = _mm_sub_ps(one, b);                                              \
+  const __m128 w00 = _mm_mul_ps(na, nb), w10 = _mm_mul_ps(a, nb), w01 = _mm_mul_ps(na, b), w11 = _mm_mul_ps(a, b); \
+  const __m128 k = _mm_set1_ps(1.0f / 255.0f);                                                                \
+  const __m128i byte = _mm_set1_epi32(0xff);                                                                  \
+  __m128 ch[4];                                                                                               \
+  for (int i = 0; i < 4; ++i) {                                                                               \
+    const __m128i shift = _mm_cvtsi32_si128(8 * i);                                                           \
+    const __m128 d00 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srl_epi32(t00, shift), byte)), k);        \
+    const __m128 d10 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srl_epi32(t10, shift), byte)), k);        \
+    const __m128 d01 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srl_epi32(t01, shift), byte)), k);        \
+    const __m128 d11 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srl_epi32(t11, shift), byte)), k);        \
+    __m128 sum = _mm_mul_ps(w00, d00);                                                                        \
+    sum = _mm_add_ps(sum, _mm_mul_ps(w10, d10));                                                              \
+    sum = _mm_add_ps(sum, _mm_mul_ps(w01, d01));                                                              \
+    ch[i] = _mm_add_ps(sum, _mm_mul_ps(w11, d11));                                                            \
+  }                                                                                                           \
+  _MM_TRANSPOSE4_PS(ch[0], ch[1], ch[2], ch[3]); /* channels across lanes -> one vec4 per lane */             \
+  for (int l = 0; l < 4; ++l)                                                                                 \
+    if (lanes & (1u << l)) _mm_storeu_ps(&out[l].x, ch[l]);                                                   \
+  return true;
+
+__attribute__((target("avx2"))) bool bilinearQuadRepeatPow2Avx2(const uint32_t* texels, int width, int height,
+                                                                 const vec2 c[4], unsigned lanes, vec4 out[4]) {
+  TEXEL_BILINEAR_QUAD_REPEAT_POW2
 }
 
-__attribute__((target("avx512f,avx512bw,avx512vl"))) vec4 bilinearRgba8Avx512(const uint32_t t[4], float a,
-                                                                               float b) {
-  const float w00 = (1 - a) * (1 - b), w10 = a * (1 - b), w01 = (1 - a) * b, w11 = a * b;
-  const __m128i px = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t));
-  // All four texels, sixteen channels, in one register.
-  const __m512 texels = _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_cvtepu8_epi32(px)), _mm512_set1_ps(1.0f / 255.0f));
-  const __m512 w = _mm512_setr_ps(w00, w00, w00, w00, w10, w10, w10, w10, w01, w01, w01, w01, w11, w11, w11, w11);
-  const __m512 p = _mm512_mul_ps(texels, w);
-  __m128 sum = _mm_add_ps(_mm512_castps512_ps128(p), _mm512_extractf32x4_ps(p, 1));
-  sum = _mm_add_ps(sum, _mm512_extractf32x4_ps(p, 2));
-  sum = _mm_add_ps(sum, _mm512_extractf32x4_ps(p, 3));
-  vec4 out;
-  _mm_storeu_ps(&out.x, sum);
-  return out;
+__attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadRepeatPow2Avx512(
+    const uint32_t* texels, int width, int height, const vec2 c[4], unsigned lanes, vec4 out[4]) {
+  TEXEL_BILINEAR_QUAD_REPEAT_POW2
 }
+
+#undef TEXEL_BILINEAR_QUAD_REPEAT_POW2
 
 #else
+
+bool bilinearQuadRepeatPow2Avx2(const uint32_t*, int, int, const vec2*, unsigned, vec4*) { return false; }
+bool bilinearQuadRepeatPow2Avx512(const uint32_t*, int, int, const vec2*, unsigned, vec4*) { return false; }
 
 void bilinearQuadRgba8Avx2(const uint32_t texels[16], const float a[4], const float b[4], unsigned lanes,
                            vec4 out[4]) {

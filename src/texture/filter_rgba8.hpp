@@ -45,6 +45,29 @@ inline void bilinearQuadRgba8(const uint32_t texels[16], const float a[4], const
   bilinearQuadRgba8Scalar(texels, a, b, lanes, out);
 }
 
+// The whole GL_LINEAR step for a quad on a level whose sides are powers of two, both axes
+// GL_REPEAT: texel coordinates, floors, fractions, wrapping masks, the gather and the filter,
+// four lanes per register — exactly what sample.cpp's scalar loop computes lane by lane
+// (floorToInt, fracOf, wrapTexel's mask, bilinearRgba8). Writes the lanes in `lanes` and
+// returns true, or returns false (nothing written) when a lane's coordinate is outside
+// floorToInt's plain range (|x| >= 2^30 or NaN) or the level has no SIMD version.
+bool bilinearQuadRepeatPow2Avx2(const uint32_t* texels, int width, int height, const vec2 c[4], unsigned lanes,
+                                vec4 out[4]);
+bool bilinearQuadRepeatPow2Avx512(const uint32_t* texels, int width, int height, const vec2 c[4], unsigned lanes,
+                                  vec4 out[4]);
+
+inline bool bilinearQuadRepeatPow2(const uint32_t* texels, int width, int height, const vec2 c[4], unsigned lanes,
+                                   vec4 out[4]) {
+#if defined(__x86_64__)
+  switch (simd::active()) {
+    case simd::Level::AVX512: return bilinearQuadRepeatPow2Avx512(texels, width, height, c, lanes, out);
+    case simd::Level::AVX2: return bilinearQuadRepeatPow2Avx2(texels, width, height, c, lanes, out);
+    case simd::Level::Scalar: break;
+  }
+#endif
+  return false;  // the scalar loop in sample.cpp is the reference
+}
+
 inline vec4 bilinearRgba8(const uint32_t texels[4], float a, float b) {
 #if defined(__x86_64__)
   switch (simd::active()) {

@@ -378,6 +378,7 @@ void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, const vec2 c[
   // here without the switch for coordinates well inside int's range.
   const bool repeatPow2 = s.wrapS == Wrap::Repeat && s.wrapT == Wrap::Repeat && (l.width & (l.width - 1)) == 0 &&
                           (l.height & (l.height - 1)) == 0;
+  if (repeatPow2 && filter::bilinearQuadRepeatPow2(texels, l.width, l.height, c, lanes, out)) return;
   const unsigned maskX = unsigned(l.width - 1), maskY = unsigned(l.height - 1);
   for (int k = 0; k < 4; ++k) {
     if (!(lanes & (1u << k))) continue;

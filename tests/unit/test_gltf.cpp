@@ -164,7 +164,7 @@ class Gltf {
     auto u32 = [&](uint32_t v) {
       for (int i = 0; i < 4; ++i) out.push_back(uint8_t(v >> (8 * i)));
     };
-    out.insert(out.end(), {'g', 'l', 'T', 'F'});
+    for (char c : {'g', 'l', 'T', 'F'}) out.push_back(uint8_t(c));  // (insert of a list: GCC 12's false -Wstringop-overflow)
     u32(2);
     u32(uint32_t(12 + 8 + text.size() + 8 + bin.size()));
     u32(uint32_t(text.size()));

@@ -445,7 +445,7 @@ TEST(SceneFileErrors, ExactMessages) {
       {R"({"objects": [{"primitive": "cube", "material": {"texture": {"procedural": "checker", "sampler": {"min_filter": "trilinear"}}}}]})",
        "scene.json: objects[0].material.texture.sampler.min_filter: unknown min filter 'trilinear' (expected one of: nearest, linear, nearest-mipmap-nearest, linear-mipmap-nearest, nearest-mipmap-linear, linear-mipmap-linear, ewa)"},
       {R"({"objects": [{"primitive": "cube", "material": {"texture": {"procedural": {"name": "noise"}}}}]})",
-       "scene.json: objects[0].material.texture.procedural.name: unknown procedural image 'noise' (expected one of: checker, slides-checker, orange, dimples, fbm, bricks, brick-height, ramp, marble, wood)"},
+       "scene.json: objects[0].material.texture.procedural.name: unknown procedural image 'noise' (expected one of: checker, slides-checker, orange, dimples, fbm, bricks, brick-height, domes, ramp, marble, wood)"},
       {R"({"objects": [{"primitive": "cube", "material": {"combine": "add"}}]})",
        "scene.json: objects[0].material.combine: unknown combine mode 'add' (expected one of: modulate, replace, decal)"},
       {R"({"objects": [{"primitive": "cube"}], "lights": [{"type": "area"}]})",

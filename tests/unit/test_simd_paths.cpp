@@ -80,16 +80,19 @@ TEST(SimdPaths, QuadLookupsEqualEachLanesTextureGrad) {
     for (MinFilter min : {MinFilter::Nearest, MinFilter::Linear, MinFilter::NearestMipmapNearest,
                           MinFilter::LinearMipmapNearest, MinFilter::NearestMipmapLinear, MinFilter::LinearMipmapLinear,
                           MinFilter::EWA}) {
-      SamplerState s;
-      s.wrapS = wrap;
-      s.wrapT = wrap == Wrap::Repeat ? Wrap::ClampToEdge : wrap;
-      s.minFilter = min;
-      s.magFilter = min == MinFilter::Nearest ? MagFilter::Nearest : MagFilter::Linear;
-      s.borderColor = vec4(0.25f, 0.5f, 0.75f, 1.0f);
-      states.push_back(s);
-      s.maxAnisotropy = 4.0f;
-      s.lodBias = 0.3f;
-      states.push_back(s);
+      for (bool mixed : {false, true}) {  // and GL_REPEAT with GL_CLAMP_TO_EDGE
+        if (mixed && wrap != Wrap::Repeat) continue;
+        SamplerState s;
+        s.wrapS = wrap;
+        s.wrapT = mixed ? Wrap::ClampToEdge : wrap;
+        s.minFilter = min;
+        s.magFilter = min == MinFilter::Nearest ? MagFilter::Nearest : MagFilter::Linear;
+        s.borderColor = vec4(0.25f, 0.5f, 0.75f, 1.0f);
+        states.push_back(s);
+        s.maxAnisotropy = 4.0f;
+        s.lodBias = 0.3f;
+        states.push_back(s);
+      }
     }
   for (simd::Level level : {simd::Level::Scalar, simd::Level::AVX2, simd::Level::AVX512}) {
     if (int(level) > int(simd::supported())) continue;
@@ -97,7 +100,8 @@ TEST(SimdPaths, QuadLookupsEqualEachLanesTextureGrad) {
     for (const Texture2D& tex : textures)
       for (const SamplerState& s : states)
         for (int trial = 0; trial < 40; ++trial) {
-          const vec2 at(coord(rng), coord(rng));
+          // Now and then far outside int's range, where the SIMD footprints step aside.
+          const vec2 at = trial % 13 == 5 ? vec2(3.0e9f, coord(rng)) : vec2(coord(rng), coord(rng));
           const bool magnify = trial % 4 == 0;
           const vec2 dx = magnify ? vec2(tiny(rng), tiny(rng)) : vec2(spread(rng), spread(rng));
           const vec2 dy = magnify ? vec2(tiny(rng), tiny(rng)) : vec2(spread(rng), spread(rng));
