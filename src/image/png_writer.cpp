@@ -62,7 +62,7 @@ std::vector<unsigned char> deflateRows(const Image& image) {
   std::atomic<size_t> next{0};
   std::atomic<bool> failed{false};
   auto work = [&] {
-    std::vector<unsigned char> raw;
+    std::vector<unsigned char> raw, scratch;  // a piece's filtered rows and its deflated bytes, reused
     for (size_t i; (i = next.fetch_add(1)) < pieces;) {
       const size_t y0 = i * rowsPerPiece, y1 = std::min(height, y0 + rowsPerPiece);
       raw.resize((y1 - y0) * stride);
@@ -72,14 +72,14 @@ std::vector<unsigned char> deflateRows(const Image& image) {
         failed = true;
         return;
       }
-      packed[i].resize(deflateBound(&z, uLong(raw.size())) + 16);
+      scratch.resize(std::max(scratch.size(), size_t(deflateBound(&z, uLong(raw.size()))) + 16));
       z.next_in = raw.data();
       z.avail_in = uInt(raw.size());
-      z.next_out = packed[i].data();
-      z.avail_out = uInt(packed[i].size());
+      z.next_out = scratch.data();
+      z.avail_out = uInt(scratch.size());
       const int rc = deflate(&z, i + 1 == pieces ? Z_FINISH : Z_SYNC_FLUSH);  // the last piece ends the stream
       if ((i + 1 == pieces ? rc != Z_STREAM_END : rc != Z_OK) || z.avail_in != 0) failed = true;
-      packed[i].resize(z.total_out);
+      packed[i].assign(scratch.data(), scratch.data() + z.total_out);  // only what deflate wrote is kept
       deflateEnd(&z);
       adler[i] = adler32(adler32(0L, nullptr, 0), raw.data(), uInt(raw.size()));
       bytes[i] = raw.size();

@@ -514,9 +514,9 @@ class Parser {
       mesh = guarded(p, [&] { return displace(mesh, *height.texture, height.sampler, scale, subdivisions); });
     }
     const ShaderKind k = o.material.shader;
-    if ((k == ShaderKind::Bump || k == ShaderKind::NormalMap) && mesh.tangents.size() != mesh.positions.size()) {
+    if (usesTangents(k) && mesh.tangents.size() != mesh.positions.size()) {
       if (mesh.texcoords.size() != mesh.positions.size())
-        fail(key(key(path, "material"), "shader"), "bump and normal mapping need texture coordinates (give a \"projector\")");
+        fail(key(key(path, "material"), "shader"), "bump, normal mapping and emboss need texture coordinates (give a \"projector\")");
       computeTangents(mesh);
     }
     if (auto* v = find(j, "morph")) o.morph = parseMorph(*v, key(path, "morph"), mesh);

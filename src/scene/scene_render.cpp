@@ -54,10 +54,6 @@ void eyeLights(const Scene& scene, float t, const mat4& view, shaders::SceneUnif
   }
 }
 
-bool needsTangents(ShaderKind k) {
-  return k == ShaderKind::Bump || k == ShaderKind::NormalMap || k == ShaderKind::Emboss;  // emboss: the light in (T, B)
-}
-
 template <class Shader>
 void drawWith(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray& va, const Mesh& mesh,
               const shaders::SceneUniforms& u) {
@@ -69,7 +65,7 @@ void drawObject(Context& ctx, Framebuffer& fb, const DrawState& st, const SceneO
   const Mesh* mesh = object.mesh.get();
   if (!mesh) throw Error("scene: object '" + object.name + "' has no mesh");
   Mesh withTangents;
-  if (needsTangents(object.material.shader) && mesh->tangents.size() != mesh->positions.size()) {
+  if (usesTangents(object.material.shader) && mesh->tangents.size() != mesh->positions.size()) {
     withTangents = *mesh;  // scene loaders compute them once; this is for hand-built scenes
     computeTangents(withTangents);
     mesh = &withTangents;

@@ -29,6 +29,12 @@ enum class ShaderKind {
   Emboss,      // the height map's finite difference along the light direction, as grey relief
 };
 
+// Whether the shader reads the mesh's tangent frame (attribute 3): the bump and normal
+// maps' (T, B, N), and emboss, which projects the light into (T, B).
+inline bool usesTangents(ShaderKind k) {
+  return k == ShaderKind::Bump || k == ShaderKind::NormalMap || k == ShaderKind::Emboss;
+}
+
 // How the texture colour combines with the lit colour (GL's texture environment modes,
 // GL 2.1 table 3.22): modulate C = Ct * Cf, replace C = Ct, decal C = mix(Cf, Ct, At).
 enum class CombineMode { Modulate, Replace, Decal };
