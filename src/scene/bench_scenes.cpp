@@ -70,6 +70,9 @@ struct TexturedUV {  // gl_Position = uMVP * vec4(aPos, 1); oColor = texture(uTe
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     return texture(*u.tex, u.sampler, f, &Varyings::uv);
   }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+    texture(*u.tex, u.sampler, q, &Varyings::uv, color);
+  }
 };
 
 class PlaneScene : public BenchScene {
@@ -113,8 +116,13 @@ struct ShadedTexture {  // oColor = vec4(texture(uTex, vUV).rgb * vShade, 1)
     gl.position = u.mvp * vec4(vec3(in[0]), 1.0f);
     return {vec2(in[1]), in[2].x};
   }
+  static vec4 shade(vec4 texel, const Varyings& v) { return vec4(vec3(texel) * v.shade, 1.0f); }
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
-    return vec4(vec3(texture(*u.tex, u.sampler, f, &Varyings::uv)) * f.in().shade, 1.0f);
+    return shade(texture(*u.tex, u.sampler, f, &Varyings::uv), f.in());
+  }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+    texture(*u.tex, u.sampler, q, &Varyings::uv, color);
+    q.forEachLane([&](int l) { color[l] = shade(color[l], q.in(l)); });
   }
 };
 

@@ -136,10 +136,95 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadRepeatPow2
 
 #undef TEXEL_BILINEAR_QUAD_REPEAT_POW2
 
+// The body of trilinearQuadRepeatPow2 for both AVX targets: lanes 0-3 of each 256-bit
+// register are the quad's lanes on the lower level, lanes 4-7 the same lanes on the upper.
+#define TEXEL_TRILINEAR_QUAD_REPEAT_POW2                                                                        \
+  const __m128 cx4 = _mm_setr_ps(c[0].x, c[1].x, c[2].x, c[3].x), cy4 = _mm_setr_ps(c[0].y, c[1].y, c[2].y, c[3].y); \
+  const __m256 cx = _mm256_set_m128(cx4, cx4), cy = _mm256_set_m128(cy4, cy4);                                \
+  const float wl = float(lower.width), wu = float(upper.width), hl = float(lower.height), hu = float(upper.height); \
+  const __m256 half = _mm256_set1_ps(0.5f);                                                                   \
+  const __m256 x = _mm256_sub_ps(_mm256_mul_ps(cx, _mm256_setr_ps(wl, wl, wl, wl, wu, wu, wu, wu)), half);    \
+  const __m256 y = _mm256_sub_ps(_mm256_mul_ps(cy, _mm256_setr_ps(hl, hl, hl, hl, hu, hu, hu, hu)), half);    \
+  /* floorToInt's range, |x| < 2^30 (false for NaN), on every lane that runs, on both levels */               \
+  const __m256 absMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));                                  \
+  const __m256 range = _mm256_set1_ps(1073741824.0f);                                                         \
+  const int inRange = _mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(_mm256_and_ps(x, absMask), range, _CMP_LT_OQ), \
+                                                       _mm256_cmp_ps(_mm256_and_ps(y, absMask), range, _CMP_LT_OQ))); \
+  const unsigned both = (lanes & 0xfu) | (lanes & 0xfu) << 4;                                                 \
+  if ((unsigned(inRange) & both) != both) return false;                                                        \
+  /* floor: truncate, then step down where that went up */                                                    \
+  const __m256i tx = _mm256_cvttps_epi32(x), ty = _mm256_cvttps_epi32(y);                                     \
+  const __m256i i0 = _mm256_add_epi32(tx, _mm256_castps_si256(_mm256_cmp_ps(x, _mm256_cvtepi32_ps(tx), _CMP_LT_OQ))); \
+  const __m256i j0 = _mm256_add_epi32(ty, _mm256_castps_si256(_mm256_cmp_ps(y, _mm256_cvtepi32_ps(ty), _CMP_LT_OQ))); \
+  /* fracOf: x - floor(x) where it lies in [0, 1), else 0 */                                                  \
+  const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();                                        \
+  __m256 a = _mm256_sub_ps(x, _mm256_cvtepi32_ps(i0)), b = _mm256_sub_ps(y, _mm256_cvtepi32_ps(j0));          \
+  a = _mm256_and_ps(a, _mm256_and_ps(_mm256_cmp_ps(a, zero, _CMP_GE_OQ), _mm256_cmp_ps(a, one, _CMP_LT_OQ)));  \
+  b = _mm256_and_ps(b, _mm256_and_ps(_mm256_cmp_ps(b, zero, _CMP_GE_OQ), _mm256_cmp_ps(b, one, _CMP_LT_OQ)));  \
+  /* GL_REPEAT on a power of two: a mask per level; then the four texels of each footprint */                 \
+  const __m256i mx = _mm256_setr_epi32(lower.width - 1, lower.width - 1, lower.width - 1, lower.width - 1,      \
+                                       upper.width - 1, upper.width - 1, upper.width - 1, upper.width - 1);     \
+  const __m256i my = _mm256_setr_epi32(lower.height - 1, lower.height - 1, lower.height - 1, lower.height - 1,  \
+                                       upper.height - 1, upper.height - 1, upper.height - 1, upper.height - 1); \
+  const __m256i w = _mm256_setr_epi32(lower.width, lower.width, lower.width, lower.width, upper.width,           \
+                                      upper.width, upper.width, upper.width);                                  \
+  const __m256i ones = _mm256_set1_epi32(1);                                                                  \
+  const __m256i ia = _mm256_and_si256(i0, mx), ib = _mm256_and_si256(_mm256_add_epi32(i0, ones), mx);          \
+  const __m256i ra = _mm256_mullo_epi32(_mm256_and_si256(j0, my), w);                                         \
+  const __m256i rb = _mm256_mullo_epi32(_mm256_and_si256(_mm256_add_epi32(j0, ones), my), w);                 \
+  const int* baseLower = reinterpret_cast<const int*>(lower.texels);                                          \
+  const int* baseUpper = reinterpret_cast<const int*>(upper.texels);                                          \
+  __m256i t[4]; /* t00, t10, t01, t11: the lower level's texels in lanes 0-3, the upper's in 4-7 */           \
+  const __m256i index[4] = {_mm256_add_epi32(ra, ia), _mm256_add_epi32(ra, ib), _mm256_add_epi32(rb, ia),        \
+                            _mm256_add_epi32(rb, ib)};                                                        \
+  for (int n = 0; n < 4; ++n)                                                                                 \
+    t[n] = _mm256_set_m128i(_mm_i32gather_epi32(baseUpper, _mm256_extracti128_si256(index[n], 1), 4),         \
+                            _mm_i32gather_epi32(baseLower, _mm256_castsi256_si128(index[n]), 4));              \
+  const __m256i t00 = t[0], t10 = t[1], t01 = t[2], t11 = t[3];                                               \
+  /* the weights and, channel by channel, the sum in bilinearRgba8's order */                                 \
+  const __m256 na = _mm256_sub_ps(one, a), nb = _mm256_sub_ps(one, b);                                        \
+  const __m256 w00 = _mm256_mul_ps(na, nb), w10 = _mm256_mul_ps(a, nb), w01 = _mm256_mul_ps(na, b);            \
+  const __m256 w11 = _mm256_mul_ps(a, b);                                                                     \
+  const __m256 k = _mm256_set1_ps(1.0f / 255.0f);                                                             \
+  const __m256i byte = _mm256_set1_epi32(0xff);                                                               \
+  const __m128 wLower = _mm_set1_ps(1.0f - weight), wUpper = _mm_set1_ps(weight);                             \
+  __m128 ch[4];                                                                                               \
+  for (int i = 0; i < 4; ++i) {                                                                               \
+    const __m128i shift = _mm_cvtsi32_si128(8 * i);                                                           \
+    const __m256 d00 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t00, shift), byte)), k); \
+    const __m256 d10 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t10, shift), byte)), k); \
+    const __m256 d01 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t01, shift), byte)), k); \
+    const __m256 d11 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t11, shift), byte)), k); \
+    __m256 sum = _mm256_mul_ps(w00, d00);                                                                     \
+    sum = _mm256_add_ps(sum, _mm256_mul_ps(w10, d10));                                                        \
+    sum = _mm256_add_ps(sum, _mm256_mul_ps(w01, d01));                                                        \
+    sum = _mm256_add_ps(sum, _mm256_mul_ps(w11, d11));                                                        \
+    /* eq. 8.13's blend, as sample.cpp writes it: (1 - w) lower + w upper */                                  \
+    ch[i] = _mm_add_ps(_mm_mul_ps(wLower, _mm256_castps256_ps128(sum)), _mm_mul_ps(wUpper, _mm256_extractf128_ps(sum, 1))); \
+  }                                                                                                           \
+  _MM_TRANSPOSE4_PS(ch[0], ch[1], ch[2], ch[3]); /* channels across lanes -> one vec4 per lane */             \
+  for (int l = 0; l < 4; ++l)                                                                                 \
+    if (lanes & (1u << l)) _mm_storeu_ps(&out[l].x, ch[l]);                                                   \
+  return true;
+
+__attribute__((target("avx2"))) bool trilinearQuadRepeatPow2Avx2(LevelRgba8 lower, LevelRgba8 upper, float weight,
+                                                                  const vec2 c[4], unsigned lanes, vec4 out[4]) {
+  TEXEL_TRILINEAR_QUAD_REPEAT_POW2
+}
+
+__attribute__((target("avx512f,avx512bw,avx512vl"))) bool trilinearQuadRepeatPow2Avx512(
+    LevelRgba8 lower, LevelRgba8 upper, float weight, const vec2 c[4], unsigned lanes, vec4 out[4]) {
+  TEXEL_TRILINEAR_QUAD_REPEAT_POW2
+}
+
+#undef TEXEL_TRILINEAR_QUAD_REPEAT_POW2
+
 #else
 
 bool bilinearQuadRepeatPow2Avx2(const uint32_t*, int, int, const vec2*, unsigned, vec4*) { return false; }
 bool bilinearQuadRepeatPow2Avx512(const uint32_t*, int, int, const vec2*, unsigned, vec4*) { return false; }
+bool trilinearQuadRepeatPow2Avx2(LevelRgba8, LevelRgba8, float, const vec2*, unsigned, vec4*) { return false; }
+bool trilinearQuadRepeatPow2Avx512(LevelRgba8, LevelRgba8, float, const vec2*, unsigned, vec4*) { return false; }
 
 void bilinearQuadRgba8Avx2(const uint32_t texels[16], const float a[4], const float b[4], unsigned lanes,
                            vec4 out[4]) {

@@ -68,6 +68,32 @@ inline bool bilinearQuadRepeatPow2(const uint32_t* texels, int width, int height
   return false;  // the scalar loop in sample.cpp is the reference
 }
 
+// GL_LINEAR_MIPMAP_LINEAR's two levels at once (eq. 8.13), both with power-of-two sides and
+// GL_REPEAT on both axes: out[k] = (1 - weight) * bilinear(lower, c[k]) + weight *
+// bilinear(upper, c[k]), the very operations of bilinearQuadRepeatPow2 on each level followed
+// by sample.cpp's blend, but both levels' four footprints run side by side, eight lanes to a
+// 256-bit register. Returns false (nothing written) where bilinearQuadRepeatPow2 would.
+struct LevelRgba8 {
+  const uint32_t* texels;
+  int width, height;
+};
+bool trilinearQuadRepeatPow2Avx2(LevelRgba8 lower, LevelRgba8 upper, float weight, const vec2 c[4], unsigned lanes,
+                                 vec4 out[4]);
+bool trilinearQuadRepeatPow2Avx512(LevelRgba8 lower, LevelRgba8 upper, float weight, const vec2 c[4],
+                                   unsigned lanes, vec4 out[4]);
+
+inline bool trilinearQuadRepeatPow2(LevelRgba8 lower, LevelRgba8 upper, float weight, const vec2 c[4],
+                                    unsigned lanes, vec4 out[4]) {
+#if defined(__x86_64__)
+  switch (simd::active()) {
+    case simd::Level::AVX512: return trilinearQuadRepeatPow2Avx512(lower, upper, weight, c, lanes, out);
+    case simd::Level::AVX2: return trilinearQuadRepeatPow2Avx2(lower, upper, weight, c, lanes, out);
+    case simd::Level::Scalar: break;
+  }
+#endif
+  return false;  // the scalar loop in sample.cpp is the reference
+}
+
 inline vec4 bilinearRgba8(const uint32_t texels[4], float a, float b) {
 #if defined(__x86_64__)
   switch (simd::active()) {

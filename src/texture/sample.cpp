@@ -359,6 +359,12 @@ vec4 sample2D(const Texture& tex, const SamplerState& s, vec2 st, vec2 dPdx, vec
 // One level of an RGBA8 texture without border texels (neither wrap is ClampToBorder) for the
 // lanes in `lanes`: exactly what filterLevel2D<Unorm8> gives each (layer 0, no offset), with
 // the lanes' footprints filtered by one SIMD kernel.
+// GL_REPEAT on both axes of a level whose sides are powers of two: wrapping is a mask.
+bool repeatsPow2(const TextureLevel& l, const SamplerState& s) {
+  return s.wrapS == Wrap::Repeat && s.wrapT == Wrap::Repeat && (l.width & (l.width - 1)) == 0 &&
+         (l.height & (l.height - 1)) == 0;
+}
+
 void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, const vec2 c[4], unsigned lanes, bool linear,
                      vec4 out[4]) {
   const uint32_t* texels = l.texels.data();
@@ -376,8 +382,7 @@ void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, const vec2 c[
   float a[4], b[4];
   // GL_REPEAT on sides that are powers of two is a mask (wrapTexel's own shortcut), taken
   // here without the switch for coordinates well inside int's range.
-  const bool repeatPow2 = s.wrapS == Wrap::Repeat && s.wrapT == Wrap::Repeat && (l.width & (l.width - 1)) == 0 &&
-                          (l.height & (l.height - 1)) == 0;
+  const bool repeatPow2 = repeatsPow2(l, s);
   if (repeatPow2 && filter::bilinearQuadRepeatPow2(texels, l.width, l.height, c, lanes, out)) return;
   const unsigned maskX = unsigned(l.width - 1), maskY = unsigned(l.height - 1);
   for (int k = 0; k < 4; ++k) {
@@ -432,7 +437,15 @@ void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], fl
       return false;  // footprints of their own: lane by lane
     const MipChoice m = chooseMip(tex, s, lambdaIso);
     if (rgba8) {  // sampleChosen, four lanes at a time
-      filterQuadRgba8(tex.level(m.level), s, c, lanes, m.linear, out);
+      const TextureLevel& lower = tex.level(m.level);
+      if (m.next >= 0 && m.linear && repeatsPow2(lower, s)) {  // both levels' footprints at once
+        const TextureLevel& upper = tex.level(m.next);
+        if (repeatsPow2(upper, s) &&
+            filter::trilinearQuadRepeatPow2({lower.texels.data(), lower.width, lower.height},
+                                            {upper.texels.data(), upper.width, upper.height}, m.weight, c, lanes, out))
+          return true;
+      }
+      filterQuadRgba8(lower, s, c, lanes, m.linear, out);
       if (m.next < 0) return true;
       vec4 next[4];
       filterQuadRgba8(tex.level(m.next), s, c, lanes, m.linear, next);

@@ -12,9 +12,13 @@
 //     static constexpr Qualifiers<Varyings> qualifiers = ...;   // optional, default smooth
 //     static Varyings vertex(const Uniforms&, const VertexIn&, VertexOut& gl);
 //     static vec4 fragment(const Uniforms&, Fragment<Varyings>& f);
+//     // optional, the same shader on a whole 2x2 quad (QuadFragment in fragment.hpp):
+//     static void fragmentQuad(const Uniforms&, QuadFragment<Varyings>& q, vec4 color[4]);
 //   };
-// draw<MyShader>(...) instantiates the pipeline for it, so both functions are inlined into
-// the vertex loop and the raster loop: no virtual call, no std::function per pixel.
+// draw<MyShader>(...) instantiates the pipeline for it, so its functions are inlined into
+// the vertex loop and the raster loop: no virtual call, no std::function per pixel. When the
+// quad form exists the rasterizer runs it instead of fragment(); the two must agree bit for
+// bit on every running lane (tests/unit/test_quad_shaders.cpp holds texel's own to that).
 #pragma once
 
 #include <algorithm>

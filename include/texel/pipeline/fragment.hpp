@@ -100,6 +100,38 @@ struct Fragment {
   auto dFdy(Fn&& fn) const { return fn((*quad)[0]) - fn((*quad)[2]); }
 };
 
+// The whole quad, for a shader's optional quad form (draw.hpp): all four lanes' varyings and
+// built-ins at once, so that what the lanes share (a 2D lookup's lambda and levels) is computed
+// once, without QuadScratch's bookkeeping:
+//   static void fragmentQuad(const Uniforms&, QuadFragment<Varyings>& q, vec4 color[4]);
+// writes color[k] for each lane k in q.lanes. It must give each running lane exactly what
+// fragment() gives it; the helpers (lanes not in q.lanes) only supply derivatives.
+template <class V>
+struct QuadFragment {
+  const std::array<V, 4>* quad = nullptr;
+  unsigned lanes = 0xfu;       // bit k: lane k runs (covered, past the depth test)
+  vec4 fragCoord[4]{};         // gl_FragCoord per lane
+  bool frontFacing = true;     // gl_FrontFacing (one triangle: the same for every lane)
+  vec2 pointCoord[4]{};        // gl_PointCoord per lane (points only)
+  unsigned discarded = 0;      // bit k: lane k called discard
+
+  const V& in(int lane) const { return (*quad)[size_t(lane)]; }
+  bool runs(int lane) const { return (lanes >> lane) & 1u; }
+  void discard(int lane) { discarded |= 1u << lane; }
+
+  // fn(lane) for each running lane, in lane order.
+  template <class Fn>
+  void forEachLane(Fn&& fn) const {
+    for (int l = 0; l < 4; ++l)
+      if (runs(l)) fn(l);
+  }
+  // The per-quad derivatives, as Fragment's: dFdx = v[1] - v[0], dFdy = v[0] - v[2].
+  template <class T>
+  T dFdx(T V::*member) const { return (*quad)[1].*member - (*quad)[0].*member; }
+  template <class T>
+  T dFdy(T V::*member) const { return (*quad)[0].*member - (*quad)[2].*member; }
+};
+
 // What a vertex shader writes besides its varyings: gl_Position and gl_PointSize.
 struct VertexOut {
   vec4 position{0, 0, 0, 1};  // gl_Position, clip space

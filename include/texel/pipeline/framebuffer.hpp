@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 #if defined(__x86_64__)
-#include <xmmintrin.h>
+#include <emmintrin.h>
 #endif
 
 #include "texel/image/image.hpp"
@@ -27,8 +27,16 @@ inline uint8_t toUnorm8(float c) {
 #endif
 }
 inline uint32_t packRGBA8(vec4 c) {
+#if defined(__SSE2__)  // the four channels at once: the same clamp, product and rounding
+  __m128 v = _mm_setr_ps(c.r, c.g, c.b, c.a);
+  v = _mm_min_ps(_mm_max_ps(v, _mm_setzero_ps()), _mm_set1_ps(1.0f));  // maxps: NaN -> 0
+  __m128i i = _mm_cvtps_epi32(_mm_mul_ps(v, _mm_set1_ps(255.0f)));
+  i = _mm_packs_epi32(i, i);  // 0..255 fit in int16, then in uint8
+  return uint32_t(_mm_cvtsi128_si32(_mm_packus_epi16(i, i)));
+#else
   return uint32_t(toUnorm8(c.r)) | uint32_t(toUnorm8(c.g)) << 8 | uint32_t(toUnorm8(c.b)) << 16 |
          uint32_t(toUnorm8(c.a)) << 24;
+#endif
 }
 inline vec4 unpackRGBA8(uint32_t p) {
   return vec4(float(p & 0xff), float((p >> 8) & 0xff), float((p >> 16) & 0xff), float(p >> 24)) *

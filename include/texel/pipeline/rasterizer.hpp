@@ -12,6 +12,7 @@
 
 #include "texel/pipeline/fragment.hpp"
 #include "texel/pipeline/framebuffer.hpp"
+#include "texel/pipeline/quad_lanes.hpp"
 #include "texel/pipeline/setup.hpp"
 #include "texel/pipeline/state.hpp"
 
@@ -29,6 +30,20 @@ inline bool depthPasses(DepthFunc func, float z, float stored) {
     case DepthFunc::Always: return true;
   }
   return false;
+}
+// The same test on a quad's four lanes: bit k set where lane k passes.
+inline unsigned depthPasses(DepthFunc func, Lanes4 z, Lanes4 stored) {
+  switch (func) {
+    case DepthFunc::Never: return 0u;
+    case DepthFunc::Less: return (z < stored).bits();
+    case DepthFunc::Equal: return (z == stored).bits();
+    case DepthFunc::LEqual: return (z <= stored).bits();
+    case DepthFunc::Greater: return (z > stored).bits();
+    case DepthFunc::NotEqual: return (z != stored).bits();
+    case DepthFunc::GEqual: return (z >= stored).bits();
+    case DepthFunc::Always: return 0xfu;
+  }
+  return 0u;
 }
 
 inline vec4 blendFactor(BlendFactor f, vec4 src, vec4 dst) {
@@ -81,6 +96,16 @@ inline unsigned lanesInside(const TileRect& r, int qx, int qy) {
   return (left & top) | (right & top) << 1 | (left & bottom) << 2 | (right & bottom) << 3;
 }
 
+// §14.4: gl_PointCoord of a fragment of a point, origin at the upper left.
+template <int N>
+vec2 pointCoord(const setup::Triangle<N>& t, vec4 fragCoord) {
+  return vec2(0.5f + (fragCoord.x - t.pointX) / t.pointSize, 0.5f - (fragCoord.y - t.pointY) / t.pointSize);
+}
+
+// Whether a shader has the optional quad form (QuadFragment in fragment.hpp).
+template <class Shader>
+concept HasQuadForm = requires(const typename Shader::Uniforms& u, QuadFragment<typename Shader::Varyings>& q,
+                               vec4* colors) { Shader::fragmentQuad(u, q, colors); };
 // Interpolates, tests and shades one quad whose lanes in `mask` are covered; e holds the
 // edge functions at the centre of its bottom-left pixel (lane 2).
 template <class Shader, int N>
@@ -91,63 +116,91 @@ void shadeQuad(const setup::Triangle<N>& t, const DrawState& st, const typename 
   static constexpr Qualifiers<V> kQualifiers = shaderQualifiers<Shader>();
   const bool perspective = st.perspective == PerspectiveHint::Nicest;
 
-  // Interpolate all four lanes (helpers included).
-  float z[4], oneOverW[4];
+  // Interpolate all four lanes (helpers included), the lanes side by side (quad_lanes.hpp).
+  int64_t e1[4], e2[4];
   for (int l = 0; l < 4; ++l) {
-    const float l1 = float(e[1] + laneOffset[l][1]) * t.invArea, l2 = float(e[2] + laneOffset[l][2]) * t.invArea;
-    const float l0 = 1.0f - l1 - l2;
-    const float zi = t.z0 + l1 * t.dz1 + l2 * t.dz2;
-    z[l] = zi > 0.0f ? (zi < 1.0f ? zi : 1.0f) : 0.0f;  // within the depth range (NaN -> 0)
-    const float p0 = l0 * t.invW[0], p1 = l1 * t.invW[1], p2 = l2 * t.invW[2];
-    const float sum = p0 + p1 + p2;
-    oneOverW[l] = sum;
-    // Perspective-correct barycentrics, eq. 14.9; where 1/w overflows (w near 1e-30 after
-    // clipping) the screen-space ones stand in.
-    const bool finiteSum = sum > 0.0f && sum < 3.0e38f;
-    const float b1 = finiteSum ? p1 / sum : l1, b2 = finiteSum ? p2 / sum : l2;
-    if constexpr (N > 0) {
-      float values[N];
-      for (int k = 0; k < N; ++k) {
-        const Qualifier q = kQualifiers[size_t(k)];
-        if (q == Qualifier::Flat) {
-          values[k] = t.flat[size_t(k)];
-        } else if (q == Qualifier::Smooth && perspective) {
-          values[k] = t.a0[size_t(k)] + b1 * t.d1[size_t(k)] + b2 * t.d2[size_t(k)];
-        } else {
-          values[k] = t.a0[size_t(k)] + l1 * t.d1[size_t(k)] + l2 * t.d2[size_t(k)];
-        }
+    e1[l] = e[1] + laneOffset[l][1];
+    e2[l] = e[2] + laneOffset[l][2];
+  }
+  const Lanes4 invArea = Lanes4::splat(t.invArea);
+  const Lanes4 l1 = Lanes4::fromInt64(e1) * invArea, l2 = Lanes4::fromInt64(e2) * invArea;
+  const Lanes4 l0 = Lanes4::splat(1.0f) - l1 - l2;
+  // Within the depth range (NaN -> 0).
+  const Lanes4 zLanes = clamp01(Lanes4::splat(t.z0) + l1 * Lanes4::splat(t.dz1) + l2 * Lanes4::splat(t.dz2));
+  const Lanes4 p0 = l0 * Lanes4::splat(t.invW[0]), p1 = l1 * Lanes4::splat(t.invW[1]),
+               p2 = l2 * Lanes4::splat(t.invW[2]);
+  const Lanes4 sum = p0 + p1 + p2;
+  // Perspective-correct barycentrics, eq. 14.9; where 1/w overflows (w near 1e-30 after
+  // clipping) the screen-space ones stand in.
+  const Mask4 finiteSum = (sum > Lanes4::splat(0.0f)) & (sum < Lanes4::splat(3.0e38f));
+  const Lanes4 b1 = select(finiteSum, p1 / sum, l1), b2 = select(finiteSum, p2 / sum, l2);
+  float z[4], oneOverW[4];
+  zLanes.store(z);
+  sum.store(oneOverW);
+  if constexpr (N > 0) {
+    alignas(16) float values[4][N];  // [lane][varying]
+    for (int k = 0; k < N; ++k) {
+      const Qualifier q = kQualifiers[size_t(k)];
+      float lanes[4];
+      if (q == Qualifier::Flat) {
+        Lanes4::splat(t.flat[size_t(k)]).store(lanes);
+      } else {
+        const bool smooth = q == Qualifier::Smooth && perspective;
+        const Lanes4 v = Lanes4::splat(t.a0[size_t(k)]) + (smooth ? b1 : l1) * Lanes4::splat(t.d1[size_t(k)]) +
+                         (smooth ? b2 : l2) * Lanes4::splat(t.d2[size_t(k)]);
+        v.store(lanes);
       }
-      std::memcpy(&quad[size_t(l)], values, sizeof(typename Shader::Varyings));
+      for (int l = 0; l < 4; ++l) values[l][k] = lanes[l];
     }
+    for (int l = 0; l < 4; ++l) std::memcpy(&quad[size_t(l)], values[l], sizeof(typename Shader::Varyings));
   }
   // The depth test of every covered lane first (each is its own pixel, so this is the
   // order-independent part), so that texture() knows which lanes will ask.
-  unsigned live = 0;
-  for (int l = 0; l < 4; ++l) {
-    if (!(mask & (1u << l))) continue;
-    const float stored = fb.depthRow(qy + kLaneDY[l])[qx + kLaneDX[l]];
-    if (!st.depth.test || depthPasses(st.depth.func, z[l], stored)) live |= 1u << l;
+  unsigned live = mask;
+  if (st.depth.test) {
+    float stored[4];
+    for (int l = 0; l < 4; ++l)
+      stored[l] = mask & (1u << l) ? fb.depthRow(qy + kLaneDY[l])[qx + kLaneDX[l]] : 0.0f;
+    live &= depthPasses(st.depth.func, zLanes, Lanes4::load(stored));
   }
   if (!live) return;
-  scratch.used = 0;
-  scratch.lanes = live;
-  for (int l = 0; l < 4; ++l) {
-    if (!(live & (1u << l))) continue;
+  // The fragment's per-fragment operations: depth write, blend, colour write.
+  auto write = [&](int l, vec4 color) {
     const int x = qx + kLaneDX[l], y = qy + kLaneDY[l];
-    Fragment<V> f;
-    f.quad = &quad;
-    f.lane = l;
-    f.scratch = &scratch;
-    f.fragCoord = vec4(float(x) + 0.5f, float(y) + 0.5f, z[l], oneOverW[l]);
-    f.frontFacing = t.frontFacing;
-    if (t.isPoint)  // §14.4: gl_PointCoord, origin at the upper left
-      f.pointCoord = vec2(0.5f + (f.fragCoord.x - t.pointX) / t.pointSize, 0.5f - (f.fragCoord.y - t.pointY) / t.pointSize);
-    const vec4 color = Shader::fragment(u, f);
-    if (f.discarded) continue;
     if (st.depth.test && st.depth.write) fb.depthRow(y)[x] = z[l];
-    if (!st.colorWrite) continue;
+    if (!st.colorWrite) return;
     uint32_t& pixel = fb.colorRow(y)[x];
     pixel = packRGBA8(st.blend.enabled ? blend(st.blend, color, unpackRGBA8(pixel)) : color);
+  };
+  if constexpr (HasQuadForm<Shader>) {  // the shader's quad form: all running lanes in one call
+    QuadFragment<V> q;
+    q.quad = &quad;
+    q.lanes = live;
+    for (int l = 0; l < 4; ++l)
+      q.fragCoord[l] = vec4(float(qx + kLaneDX[l]) + 0.5f, float(qy + kLaneDY[l]) + 0.5f, z[l], oneOverW[l]);
+    q.frontFacing = t.frontFacing;
+    if (t.isPoint)
+      for (int l = 0; l < 4; ++l) q.pointCoord[l] = pointCoord(t, q.fragCoord[l]);
+    vec4 colors[4];
+    Shader::fragmentQuad(u, q, colors);
+    for (int l = 0; l < 4; ++l)
+      if ((live & ~q.discarded) & (1u << l)) write(l, colors[l]);
+    return;
+  } else {
+    scratch.used = 0;
+    scratch.lanes = live;
+    for (int l = 0; l < 4; ++l) {
+      if (!(live & (1u << l))) continue;
+      Fragment<V> f;
+      f.quad = &quad;
+      f.lane = l;
+      f.scratch = &scratch;
+      f.fragCoord = vec4(float(qx + kLaneDX[l]) + 0.5f, float(qy + kLaneDY[l]) + 0.5f, z[l], oneOverW[l]);
+      f.frontFacing = t.frontFacing;
+      if (t.isPoint) f.pointCoord = pointCoord(t, f.fragCoord);
+      const vec4 color = Shader::fragment(u, f);
+      if (!f.discarded) write(l, color);
+    }
   }
 }
 

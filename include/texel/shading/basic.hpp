@@ -25,6 +25,21 @@ struct MaterialUniforms {
   PhongLight light;
 };
 
+// The material's colour at a fragment: the texture sample, or the base colour without one.
+template <class V>
+vec4 baseColor(const MaterialUniforms& u, const Fragment<V>& f, vec2 V::*uv) {
+  return u.texture ? texture(*u.texture, u.sampler, f, uv) : u.baseColor;
+}
+// The same for each running lane of a quad.
+template <class V>
+void baseColor(const MaterialUniforms& u, const QuadFragment<V>& q, vec2 V::*uv, vec4 color[4]) {
+  if (u.texture) {
+    texture(*u.texture, u.sampler, q, uv, color);
+  } else {
+    for (int l = 0; l < 4; ++l) color[l] = u.baseColor;
+  }
+}
+
 struct Unlit {
   using Uniforms = MaterialUniforms;
   struct Varyings {
@@ -34,8 +49,9 @@ struct Unlit {
     gl.position = u.projection * (u.modelView * in[kPosition]);
     return {vec2(u.uvTransform * vec3(vec2(in[kTexCoord]), 1.0f))};
   }
-  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
-    return u.texture ? texture(*u.texture, u.sampler, f, &Varyings::uv) : u.baseColor;
+  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return baseColor(u, f, &Varyings::uv); }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+    baseColor(u, q, &Varyings::uv, color);
   }
 };
 
@@ -50,16 +66,25 @@ struct Flat {
     gl.position = u.projection * eye;
     return {vec3(eye), vec2(u.uvTransform * vec3(vec2(in[kTexCoord]), 1.0f))};
   }
-  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
-    const vec3 p = f.in().eyePos;
-    // The face normal: the surface's tangents along window x and y.
-    vec3 N = cross(f.dFdx(&Varyings::eyePos), f.dFdy(&Varyings::eyePos));
+  // The face normal: the surface's tangents along window x and y.
+  static vec3 faceNormal(vec3 dPdx, vec3 dPdy) {
+    const vec3 N = cross(dPdx, dPdy);
     const float len = length(N);
-    N = len > 0.0f ? N / len : vec3(0, 0, 1);
+    return len > 0.0f ? N / len : vec3(0, 0, 1);
+  }
+  static vec4 lit(const Uniforms& u, vec3 N, vec3 p, vec4 c) {
     if (dot(N, p) > 0.0f) N = -N;  // two-sided: face the viewer
     const PhongTerms t = phong(u.light, N, normalize(-p));
-    const vec4 c = u.texture ? texture(*u.texture, u.sampler, f, &Varyings::uv) : u.baseColor;
     return vec4(vec3(c) * t.diffuse + t.specular, c.a);
+  }
+  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
+    const vec3 N = faceNormal(f.dFdx(&Varyings::eyePos), f.dFdy(&Varyings::eyePos));
+    return lit(u, N, f.in().eyePos, baseColor(u, f, &Varyings::uv));
+  }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+    const vec3 N = faceNormal(q.dFdx(&Varyings::eyePos), q.dFdy(&Varyings::eyePos));
+    baseColor(u, q, &Varyings::uv, color);
+    q.forEachLane([&](int l) { color[l] = lit(u, N, q.in(l).eyePos, color[l]); });
   }
 };
 
@@ -78,10 +103,11 @@ struct Gouraud {
     const PhongTerms t = phong(u.light, N, normalize(-p));
     return {vec2(u.uvTransform * vec3(vec2(in[kTexCoord]), 1.0f)), t.diffuse, t.specular};
   }
-  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
-    const Varyings& v = f.in();
-    const vec4 c = u.texture ? texture(*u.texture, u.sampler, f, &Varyings::uv) : u.baseColor;
-    return vec4(vec3(c) * v.diffuse + v.specular, c.a);
+  static vec4 lit(const Varyings& v, vec4 c) { return vec4(vec3(c) * v.diffuse + v.specular, c.a); }
+  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return lit(f.in(), baseColor(u, f, &Varyings::uv)); }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+    baseColor(u, q, &Varyings::uv, color);
+    q.forEachLane([&](int l) { color[l] = lit(q.in(l), color[l]); });
   }
 };
 
@@ -96,14 +122,19 @@ struct Phong {
     gl.position = u.projection * eye;
     return {vec3(eye), u.normalMatrix * vec3(in[kNormal]), vec2(u.uvTransform * vec3(vec2(in[kTexCoord]), 1.0f))};
   }
-  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
-    const Varyings& v = f.in();
+  static vec4 lit(const Uniforms& u, const Varyings& v, bool frontFacing, vec4 c) {
     const float len = length(v.normal);
     vec3 N = len > 0.0f ? v.normal / len : vec3(0, 0, 1);
-    if (!f.frontFacing) N = -N;
+    if (!frontFacing) N = -N;
     const PhongTerms t = phong(u.light, N, normalize(-v.eyePos));
-    const vec4 c = u.texture ? texture(*u.texture, u.sampler, f, &Varyings::uv) : u.baseColor;
     return vec4(vec3(c) * t.diffuse + t.specular, c.a);
+  }
+  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
+    return lit(u, f.in(), f.frontFacing, baseColor(u, f, &Varyings::uv));
+  }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+    baseColor(u, q, &Varyings::uv, color);
+    q.forEachLane([&](int l) { color[l] = lit(u, q.in(l), q.frontFacing, color[l]); });
   }
 };
 

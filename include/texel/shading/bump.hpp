@@ -31,11 +31,22 @@ struct BlinnBump {
     return {vec3(in[0]), vec3(in[1]), vec3(in[2]), vec2(in[3])};
   }
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
-    const Varyings& v = f.in();
     const float D = u.texelStep;
     const float h0 = texture(*u.height, u.sampler, f, &Varyings::uv).r;
     const float hu = texture(*u.height, u.sampler, f, [&](const Varyings& w) { return w.uv + vec2(D, 0); }).r;
     const float hv = texture(*u.height, u.sampler, f, [&](const Varyings& w) { return w.uv + vec2(0, D); }).r;
+    return lit(u, f.in(), h0, hu, hv);
+  }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+    const float D = u.texelStep;
+    vec4 h0[4], hu[4], hv[4];
+    texture(*u.height, u.sampler, q, &Varyings::uv, h0);
+    texture(*u.height, u.sampler, q, [&](const Varyings& w) { return w.uv + vec2(D, 0); }, hu);
+    texture(*u.height, u.sampler, q, [&](const Varyings& w) { return w.uv + vec2(0, D); }, hv);
+    q.forEachLane([&](int l) { color[l] = lit(u, q.in(l), h0[l].r, hu[l].r, hv[l].r); });
+  }
+  // The perturbed normal from the heights at uv, uv + (D, 0) and uv + (0, D), then the light.
+  static vec4 lit(const Uniforms& u, const Varyings& v, float h0, float hu, float hv) {
     const vec3 N = normalize(v.normalW);
     const vec3 T = normalize(v.tangentW - N * dot(N, v.tangentW));  // Gram-Schmidt
     const vec3 B = cross(T, N);                                     // direction of increasing v

@@ -1,0 +1,114 @@
+// texel/pipeline/quad_lanes.hpp — four floats, one per lane of a 2x2 quad, computed together.
+//
+// The rasterizer interpolates, depth-tests and packs the four lanes of a quad at once with
+// these. On x86-64 they are SSE registers (SSE2 is part of the baseline target, so no run-time
+// choice is needed); elsewhere plain arrays. Each operation is the IEEE operation the scalar
+// code performs, lane by lane (no fused multiply-add exists at the baseline), so a lane's
+// value is bit for bit what one-lane code computes.
+#pragma once
+
+#include <cstdint>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace texel::raster {
+
+#if defined(__SSE2__)
+
+struct Lanes4 {
+  __m128 v;
+
+  static Lanes4 splat(float x) { return {_mm_set1_ps(x)}; }
+  static Lanes4 load(const float* p) { return {_mm_loadu_ps(p)}; }
+  // Each lane's int64 as the nearest float (cvtsi2ss, as the scalar float(int64_t)).
+  static Lanes4 fromInt64(const int64_t x[4]) {
+    return {_mm_setr_ps(float(x[0]), float(x[1]), float(x[2]), float(x[3]))};
+  }
+  void store(float* p) const { _mm_storeu_ps(p, v); }
+
+  friend Lanes4 operator+(Lanes4 a, Lanes4 b) { return {_mm_add_ps(a.v, b.v)}; }
+  friend Lanes4 operator-(Lanes4 a, Lanes4 b) { return {_mm_sub_ps(a.v, b.v)}; }
+  friend Lanes4 operator*(Lanes4 a, Lanes4 b) { return {_mm_mul_ps(a.v, b.v)}; }
+  friend Lanes4 operator/(Lanes4 a, Lanes4 b) { return {_mm_div_ps(a.v, b.v)}; }
+};
+
+// A per-lane condition: all ones where it holds.
+struct Mask4 {
+  __m128 m;
+  friend Mask4 operator&(Mask4 a, Mask4 b) { return {_mm_and_ps(a.m, b.m)}; }
+  unsigned bits() const { return unsigned(_mm_movemask_ps(m)); }  // bit k: lane k
+};
+
+inline Mask4 operator<(Lanes4 a, Lanes4 b) { return {_mm_cmplt_ps(a.v, b.v)}; }
+inline Mask4 operator>(Lanes4 a, Lanes4 b) { return {_mm_cmpgt_ps(a.v, b.v)}; }
+inline Mask4 operator<=(Lanes4 a, Lanes4 b) { return {_mm_cmple_ps(a.v, b.v)}; }
+inline Mask4 operator>=(Lanes4 a, Lanes4 b) { return {_mm_cmpge_ps(a.v, b.v)}; }
+inline Mask4 operator==(Lanes4 a, Lanes4 b) { return {_mm_cmpeq_ps(a.v, b.v)}; }
+inline Mask4 operator!=(Lanes4 a, Lanes4 b) { return {_mm_cmpneq_ps(a.v, b.v)}; }  // true for NaN, as !=
+
+// m ? a : b, lane by lane.
+inline Lanes4 select(Mask4 m, Lanes4 a, Lanes4 b) {
+  return {_mm_or_ps(_mm_and_ps(m.m, a.v), _mm_andnot_ps(m.m, b.v))};
+}
+
+// x > 0 ? (x < 1 ? x : 1) : 0, NaN -> 0 (maxps returns its second operand when one is NaN).
+inline Lanes4 clamp01(Lanes4 x) { return {_mm_min_ps(_mm_max_ps(x.v, _mm_setzero_ps()), _mm_set1_ps(1.0f))}; }
+
+#else  // any other target: the same operations one lane at a time
+
+struct Lanes4 {
+  float v[4];
+
+  static Lanes4 splat(float x) { return {{x, x, x, x}}; }
+  static Lanes4 load(const float* p) { return {{p[0], p[1], p[2], p[3]}}; }
+  static Lanes4 fromInt64(const int64_t x[4]) { return {{float(x[0]), float(x[1]), float(x[2]), float(x[3])}}; }
+  void store(float* p) const {
+    for (int l = 0; l < 4; ++l) p[l] = v[l];
+  }
+
+  template <class Op>
+  static Lanes4 zip(Lanes4 a, Lanes4 b, Op op) {
+    return {{op(a.v[0], b.v[0]), op(a.v[1], b.v[1]), op(a.v[2], b.v[2]), op(a.v[3], b.v[3])}};
+  }
+  friend Lanes4 operator+(Lanes4 a, Lanes4 b) { return zip(a, b, [](float x, float y) { return x + y; }); }
+  friend Lanes4 operator-(Lanes4 a, Lanes4 b) { return zip(a, b, [](float x, float y) { return x - y; }); }
+  friend Lanes4 operator*(Lanes4 a, Lanes4 b) { return zip(a, b, [](float x, float y) { return x * y; }); }
+  friend Lanes4 operator/(Lanes4 a, Lanes4 b) { return zip(a, b, [](float x, float y) { return x / y; }); }
+};
+
+struct Mask4 {
+  unsigned m;  // bit k: lane k
+  friend Mask4 operator&(Mask4 a, Mask4 b) { return {a.m & b.m}; }
+  unsigned bits() const { return m; }
+};
+
+template <class Cmp>
+Mask4 compare(Lanes4 a, Lanes4 b, Cmp cmp) {
+  unsigned m = 0;
+  for (int l = 0; l < 4; ++l) m |= unsigned(cmp(a.v[l], b.v[l])) << l;
+  return {m};
+}
+inline Mask4 operator<(Lanes4 a, Lanes4 b) { return compare(a, b, [](float x, float y) { return x < y; }); }
+inline Mask4 operator>(Lanes4 a, Lanes4 b) { return compare(a, b, [](float x, float y) { return x > y; }); }
+inline Mask4 operator<=(Lanes4 a, Lanes4 b) { return compare(a, b, [](float x, float y) { return x <= y; }); }
+inline Mask4 operator>=(Lanes4 a, Lanes4 b) { return compare(a, b, [](float x, float y) { return x >= y; }); }
+inline Mask4 operator==(Lanes4 a, Lanes4 b) { return compare(a, b, [](float x, float y) { return x == y; }); }
+inline Mask4 operator!=(Lanes4 a, Lanes4 b) { return compare(a, b, [](float x, float y) { return x != y; }); }
+
+inline Lanes4 select(Mask4 m, Lanes4 a, Lanes4 b) {
+  Lanes4 r;
+  for (int l = 0; l < 4; ++l) r.v[l] = (m.m >> l) & 1u ? a.v[l] : b.v[l];
+  return r;
+}
+
+inline Lanes4 clamp01(Lanes4 x) {
+  Lanes4 r;
+  for (int l = 0; l < 4; ++l) r.v[l] = x.v[l] > 0.0f ? (x.v[l] < 1.0f ? x.v[l] : 1.0f) : 0.0f;
+  return r;
+}
+
+#endif
+
+}  // namespace texel::raster

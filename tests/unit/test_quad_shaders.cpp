@@ -1,0 +1,240 @@
+// A shader's quad form (fragmentQuad, QuadFragment in texel/pipeline/fragment.hpp) must give
+// every running lane exactly what its per-lane fragment() gives: each of texel's shaders with
+// a quad form is drawn both ways, the per-lane way through a wrapper that hides fragmentQuad,
+// and the pictures (colour and depth) must agree bit for bit — over textured and untextured
+// materials, every wrap mode, nearest / linear / mipmapped / anisotropic filters, partial quads
+// at triangle edges and at an odd-sized framebuffer's border, and discarded lanes.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "texel/geometry/parametric.hpp"
+#include "texel/pipeline/draw.hpp"
+#include "texel/scene/camera.hpp"
+#include "texel/shading/basic.hpp"
+#include "texel/shading/bump.hpp"
+#include "texel/texture/sample.hpp"
+
+namespace texel {
+namespace {
+
+// The shader S with its quad form hidden: the rasterizer runs fragment() lane by lane.
+template <class S>
+struct PerLane {
+  using Uniforms = typename S::Uniforms;
+  using Varyings = typename S::Varyings;
+  static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return S::vertex(u, in, gl); }
+  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return S::fragment(u, f); }
+};
+static_assert(raster::HasQuadForm<shaders::Phong>);
+static_assert(!raster::HasQuadForm<PerLane<shaders::Phong>>);
+
+// A mipmapped texture of random texels: every lane's sample differs from its neighbours'.
+Texture2D noiseTexture(int w, int h, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<uint32_t> texels(size_t(w) * size_t(h));
+  for (uint32_t& t : texels) t = uint32_t(rng()) | 0xff000000u;
+  Texture2D tex(w, h, std::move(texels));
+  tex.generateMipmaps();
+  return tex;
+}
+
+struct Picture {
+  std::vector<uint32_t> color;
+  std::vector<float> depth;
+};
+
+Picture pictureOf(const Framebuffer& fb) {
+  Picture p;
+  for (int y = 0; y < fb.height(); ++y)
+    for (int x = 0; x < fb.width(); ++x) {
+      p.color.push_back(fb.color(x, y));
+      p.depth.push_back(fb.depth(x, y));
+    }
+  return p;
+}
+
+// Counts the pixels whose colour or depth bits differ.
+size_t differing(const Picture& a, const Picture& b) {
+  size_t n = 0;
+  for (size_t i = 0; i < a.color.size(); ++i)
+    n += a.color[i] != b.color[i] || std::memcmp(&a.depth[i], &b.depth[i], sizeof(float)) != 0;
+  return n;
+}
+
+// A sphere of 24 x 12 quads seen obliquely, at 97 x 61 pixels (partial tiles, an odd border).
+struct SphereDraw {
+  Mesh mesh = makeUVSphere(1.0f, 24, 12);
+  VertexArray va;
+  mat4 view, projection;
+  SphereDraw() {
+    va.setAttrib<vec3>(shaders::kPosition, std::span<const vec3>(mesh.positions), 3);
+    va.setAttrib<vec3>(shaders::kNormal, std::span<const vec3>(mesh.normals), 3);
+    va.setAttrib<vec2>(shaders::kTexCoord, std::span<const vec2>(mesh.texcoords), 2);
+    Camera c;
+    c.eye = vec3(1.2f, 0.9f, 2.6f);
+    c.target = vec3(0.1f, 0, 0);
+    c.fovY = 50.0f;
+    c.zNear = 0.1f;
+    c.zFar = 10.0f;
+    view = c.view();
+    projection = c.projection(97.0f / 61.0f);
+  }
+
+  template <class S>
+  Picture draw(const typename S::Uniforms& u, CullFace cull = CullFace::None) const {
+    Context ctx(2);
+    Framebuffer fb(97, 61);
+    fb.clearColor(vec4(0.1f, 0.2f, 0.3f, 1.0f));
+    fb.clearDepth(1.0f);
+    DrawState st;
+    st.depth = {true, DepthFunc::Less, true};
+    st.cull = cull;
+    texel::draw<S>(ctx, fb, st, va, u, DrawCall::elements(mesh.indices));
+    return pictureOf(fb);
+  }
+};
+
+std::vector<SamplerState> samplers() {
+  std::vector<SamplerState> list;
+  for (Wrap wrap : {Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::ClampToBorder}) {
+    for (MinFilter min : {MinFilter::Nearest, MinFilter::Linear, MinFilter::NearestMipmapNearest,
+                          MinFilter::LinearMipmapNearest, MinFilter::NearestMipmapLinear,
+                          MinFilter::LinearMipmapLinear}) {
+      SamplerState s;
+      s.wrapS = s.wrapT = wrap;
+      s.minFilter = min;
+      s.magFilter = min == MinFilter::Nearest ? MagFilter::Nearest : MagFilter::Linear;
+      s.borderColor = vec4(1, 0, 1, 1);
+      list.push_back(s);
+    }
+  }
+  SamplerState aniso;
+  aniso.maxAnisotropy = 8.0f;
+  list.push_back(aniso);
+  return list;
+}
+
+template <class S>
+void expectQuadFormMatches(const char* name) {
+  const SphereDraw scene;
+  const Texture2D tex = noiseTexture(64, 32, 7);  // a power of two, GL_REPEAT's fast path
+  const Texture2D npot = noiseTexture(45, 27, 8);  // not: the general path
+  shaders::MaterialUniforms u;
+  u.modelView = scene.view;
+  u.projection = scene.projection;
+  u.normalMatrix = mat3(scene.view);
+  u.uvTransform = mat3(3, 0, 0, 0, 2, 0, -0.5f, -0.25f, 1);  // coordinates beyond [0, 1]: the wraps show
+  for (const Texture2D* t : {&tex, &npot}) {
+    for (const SamplerState& s : samplers()) {
+      u.texture = t;
+      u.sampler = s;
+      const Picture quadForm = scene.draw<S>(u), perLane = scene.draw<PerLane<S>>(u);
+      EXPECT_EQ(differing(quadForm, perLane), 0u)
+          << name << ", texture " << t->width() << "x" << t->height() << ", wrap " << int(s.wrapS) << ", min filter "
+          << int(s.minFilter) << ", anisotropy " << s.maxAnisotropy;
+    }
+  }
+  u.texture = nullptr;  // the base colour alone
+  u.baseColor = vec4(0.8f, 0.5f, 0.2f, 1.0f);
+  EXPECT_EQ(differing(scene.draw<S>(u), scene.draw<PerLane<S>>(u)), 0u) << name << " without a texture";
+}
+
+TEST(QuadShaders, UnlitMatchesItsPerLaneForm) { expectQuadFormMatches<shaders::Unlit>("unlit"); }
+TEST(QuadShaders, FlatMatchesItsPerLaneForm) { expectQuadFormMatches<shaders::Flat>("flat"); }
+TEST(QuadShaders, GouraudMatchesItsPerLaneForm) { expectQuadFormMatches<shaders::Gouraud>("gouraud"); }
+TEST(QuadShaders, PhongMatchesItsPerLaneForm) { expectQuadFormMatches<shaders::Phong>("phong"); }
+
+TEST(QuadShaders, BlinnBumpMatchesItsPerLaneForm) {
+  const SphereDraw scene;
+  // Attributes as the bench scene binds them: 0 position, 1 normal, 2 tangent, 3 uv.
+  VertexArray va;
+  std::vector<vec3> tangents;
+  for (const vec3& n : scene.mesh.normals) tangents.push_back(normalize(cross(vec3(0, 1, 0.01f), n)));
+  va.setAttrib<vec3>(0, std::span<const vec3>(scene.mesh.positions), 3);
+  va.setAttrib<vec3>(1, std::span<const vec3>(scene.mesh.normals), 3);
+  va.setAttrib<vec3>(2, std::span<const vec3>(tangents), 3);
+  va.setAttrib<vec2>(3, std::span<const vec2>(scene.mesh.texcoords), 2);
+  const Texture2D height = noiseTexture(64, 64, 9);
+  shaders::BlinnBump::Uniforms u;
+  u.mvp = scene.projection * scene.view;
+  u.height = &height;
+  u.texelStep = 1.0f / 64.0f;
+  u.eye = vec3(1.2f, 0.9f, 2.6f);
+  auto draw = [&](auto shader) {
+    using S = decltype(shader);
+    Context ctx(1);
+    Framebuffer fb(97, 61);
+    fb.clearColor(vec4(0, 0, 0, 1));
+    fb.clearDepth(1.0f);
+    DrawState st;
+    st.depth = {true, DepthFunc::Less, true};
+    st.cull = CullFace::Back;
+    texel::draw<S>(ctx, fb, st, va, u, DrawCall::elements(scene.mesh.indices));
+    return pictureOf(fb);
+  };
+  for (const SamplerState& s : samplers()) {
+    u.sampler = s;
+    EXPECT_EQ(differing(draw(shaders::BlinnBump{}), draw(PerLane<shaders::BlinnBump>{})), 0u)
+        << "wrap " << int(s.wrapS) << ", min filter " << int(s.minFilter);
+  }
+}
+
+// A shader that discards by a rule of the lane's own values, in both forms: discarded lanes
+// write neither colour nor depth, and their neighbours are unaffected.
+struct Stripes {
+  struct Uniforms {
+    mat4 mvp;
+    const Texture2D* tex;
+    SamplerState sampler;
+  };
+  struct Varyings {
+    vec2 uv;
+  };
+  static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) {
+    gl.position = u.mvp * vec4(vec3(in[shaders::kPosition]), 1.0f);
+    return {vec2(in[shaders::kTexCoord]) * 4.0f};
+  }
+  static bool cut(const Varyings& v) { return int(std::floor(v.uv.x * 3.0f)) % 2 == 0; }
+  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
+    const vec4 c = texture(*u.tex, u.sampler, f, &Varyings::uv);  // before the discard: helpers' derivatives
+    if (cut(f.in())) f.discard();
+    return c;
+  }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+    texture(*u.tex, u.sampler, q, &Varyings::uv, color);
+    q.forEachLane([&](int l) {
+      if (cut(q.in(l))) q.discard(l);
+    });
+  }
+};
+
+TEST(QuadShaders, DiscardedLanesWriteNothing) {
+  const SphereDraw scene;
+  const Texture2D tex = noiseTexture(32, 32, 11);
+  Stripes::Uniforms u{scene.projection * scene.view, &tex, SamplerState{}};
+  const Picture quadForm = scene.draw<Stripes>(u), perLane = scene.draw<PerLane<Stripes>>(u);
+  EXPECT_EQ(differing(quadForm, perLane), 0u);
+  // The stripes are there: some sphere pixels were discarded, so the background shows through.
+  const Picture solid = scene.draw<shaders::Unlit>([&] {
+    shaders::MaterialUniforms m;
+    m.modelView = scene.view;
+    m.projection = scene.projection;
+    m.baseColor = vec4(1);
+    return m;
+  }());
+  size_t sphere = 0, kept = 0;
+  for (size_t i = 0; i < solid.color.size(); ++i) {
+    if (solid.depth[i] == 1.0f) continue;
+    ++sphere;
+    kept += quadForm.depth[i] != 1.0f;
+  }
+  EXPECT_GT(sphere, 1000u);
+  EXPECT_GT(kept, sphere / 5);
+  EXPECT_LT(kept, sphere * 4 / 5);
+}
+
+}  // namespace
+}  // namespace texel
