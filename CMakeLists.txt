@@ -17,7 +17,6 @@ option(TEXEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 include(GNUInstallDirs)
 
 find_package(glm REQUIRED)
-find_package(tinyobjloader REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
@@ -61,6 +60,8 @@ add_library(texel
   src/pipeline/simd.cpp
   src/geometry/mesh.cpp
   src/geometry/obj.cpp
+  src/geometry/obj_reader.cpp
+  src/geometry/polygon.cpp
   src/geometry/gltf.cpp
   src/geometry/tangents.cpp
   src/geometry/displacement.cpp
@@ -108,7 +109,7 @@ target_include_directories(texel PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(texel SYSTEM PRIVATE ${TEXEL_STB_INCLUDE_DIR})
 target_include_directories(texel SYSTEM PRIVATE ${TEXEL_TINYGLTF_INCLUDE_DIR})
-target_link_libraries(texel PUBLIC glm::glm Threads::Threads PRIVATE tinyobjloader::tinyobjloader ZLIB::ZLIB nlohmann_json::nlohmann_json)
+target_link_libraries(texel PUBLIC glm::glm Threads::Threads PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json)
 target_compile_options(texel PRIVATE ${TEXEL_WARNINGS})
 set_target_properties(texel PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -1,6 +1,8 @@
 # benchmarks/: the Google Benchmark suite of the hot kernels (texel_benchmarks, behind
 # TEXEL_BUILD_BENCHMARKS, ON when libbenchmark-dev is found) and glbench, the four SCENES.md
-# scenes timed on Mesa's llvmpipe for scripts/perf-compare (when EGL and libOpenGL are found).
+# scenes timed on Mesa's llvmpipe for scripts/perf-compare (when EGL and libOpenGL are found),
+# and texel_scaling, frame time against resolution, triangles and texture size for
+# scripts/perf-plots (always: it needs only libtexel).
 find_package(benchmark QUIET)
 option(TEXEL_BUILD_BENCHMARKS "Build the Google Benchmark suite of the hot kernels" ${benchmark_FOUND})
 if(TEXEL_BUILD_BENCHMARKS)
@@ -10,6 +12,11 @@ if(TEXEL_BUILD_BENCHMARKS)
   target_compile_options(texel_benchmarks PRIVATE ${TEXEL_WARNINGS})
   set_target_properties(texel_benchmarks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
+
+add_executable(texel_scaling scaling.cpp)
+target_link_libraries(texel_scaling PRIVATE texel CLI11::CLI11)
+target_compile_options(texel_scaling PRIVATE ${TEXEL_WARNINGS})
+set_target_properties(texel_scaling PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL QUIET COMPONENTS EGL OpenGL)

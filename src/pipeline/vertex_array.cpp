@@ -32,11 +32,19 @@ void VertexArray::setAttrib(int index, const VertexAttribPointer& pointer) {
   attribTypeSize(pointer.type);  // validates the enum
   attribs_[size_t(index)] = pointer;
   used_[size_t(index)] = pointer.enabled;
+  listEnabled();
+}
+
+void VertexArray::listEnabled() {
+  enabledCount_ = 0;
+  for (size_t i = 0; i < used_.size(); ++i)
+    if (used_[i]) enabled_[size_t(enabledCount_++)] = uint8_t(i);
 }
 
 void VertexArray::disableAttrib(int index) {
   if (index < 0 || index >= VertexIn::kMaxAttribs) throw Error("vertex attribute index out of range");
   used_[size_t(index)] = false;
+  listEnabled();
 }
 
 void VertexArray::setCurrentValue(int index, vec4 value) {
@@ -128,15 +136,24 @@ float component(const std::byte* p, AttribType type, bool normalized) {
 }  // namespace
 
 void VertexArray::fetch(uint32_t index, VertexIn& out) const {
-  out.vertexID = index;
   out.attrib = current_;  // what the disabled attributes read
-  for (size_t i = 0; i < attribs_.size(); ++i) {
-    if (!used_[i]) continue;
+  fetchEnabled(index, out);
+}
+
+void VertexArray::fetchEnabled(uint32_t index, VertexIn& out) const {
+  out.vertexID = index;
+  for (int k = 0; k < enabledCount_; ++k) {
+    const size_t i = enabled_[size_t(k)];
     const VertexAttribPointer& a = attribs_[i];
     if (a.type == AttribType::Float) {  // the common case: the floats as they are
       float v[4] = {0, 0, 0, 1};
-      const size_t stride = a.stride ? a.stride : size_t(a.size) * 4;
-      std::memcpy(v, a.buffer.data() + a.offset + size_t(index) * stride, size_t(a.size) * 4);
+      const std::byte* p = a.buffer.data() + a.offset + size_t(index) * (a.stride ? a.stride : size_t(a.size) * 4);
+      switch (a.size) {  // fixed sizes, so that each copy is a load or two
+        case 1: std::memcpy(v, p, 4); break;
+        case 2: std::memcpy(v, p, 8); break;
+        case 3: std::memcpy(v, p, 12); break;
+        default: std::memcpy(v, p, 16); break;
+      }
       out.attrib[i] = vec4(v[0], v[1], v[2], v[3]);
       continue;
     }

@@ -61,7 +61,7 @@ vec4 borderColor(const Texture& t, const SamplerState& s) {
 
 // Whether the levels the min filter needs exist (§8.17): mipmapped filters need every level
 // from the base down to 1x1 or to GL_TEXTURE_MAX_LEVEL.
-bool complete(const Texture& t, const SamplerState& s) {
+inline bool complete(const Texture& t, const SamplerState& s) {
   return usesMipmaps(s.minFilter) ? t.mipmapComplete() : t.levelCount() > t.baseLevel();
 }
 
@@ -205,7 +205,7 @@ struct MipChoice {
   bool linear = false;  // GL_LINEAR within the level(s)
 };
 
-MipChoice chooseMip(const Texture& tex, const SamplerState& s, float lambda) {
+[[gnu::always_inline]] inline MipChoice chooseMip(const Texture& tex, const SamplerState& s, float lambda) {
   if (std::isnan(lambda)) lambda = 0.0f;
   lambda = std::clamp(lambda, s.minLod, s.maxLod);
   const int base = tex.baseLevel(), last = tex.lastLevel();
@@ -246,7 +246,7 @@ vec4 sampleMipmapped(const Texture& tex, const SamplerState& s, float lambda, Le
 }
 
 // log2(rho) from rho^2 (-inf at 0), as the sampler's LodLog2 says.
-float log2Rho(const SamplerState& s, float rho2) {
+[[gnu::always_inline]] inline float log2Rho(const SamplerState& s, float rho2) {
   if (s.lodLog2 == LodLog2::Exact || !(rho2 > 0.0f) || !std::isfinite(rho2)) return 0.5f * std::log2(rho2);
   // rho2 = (1 + f) 2^E with f the mantissa bits: fastlog2 = E + f (frexp's e - 1 and 2m - 1).
   const uint32_t bits = std::bit_cast<uint32_t>(rho2);
@@ -425,44 +425,44 @@ void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], fl
     for (int k = 0; k < 4; ++k) out[k] = kIncomplete;
     return;
   }
-  const bool rgba8 = !tex.isFloat() && !tex.isSrgb() && s.wrapS != Wrap::ClampToBorder && s.wrapT != Wrap::ClampToBorder;
-  const bool shared = withDecoder(tex, [&](const auto& decode) {
-    // As sample2D: lambda from the quad's derivatives.
-    const vec2 size(float(tex.width(tex.baseLevel())), float(tex.height(tex.baseLevel())));
-    const vec2 dx = dPdx * size, dy = dPdy * size;
-    const float px2 = dot(dx, dx), py2 = dot(dy, dy);
-    const float lambdaIso = log2Rho(s, std::max(px2, py2)) + s.lodBias + bias;
-    const bool minifying = std::clamp(lambdaIso, s.minLod, s.maxLod) > 0.0f;
-    if (minifying && (s.minFilter == MinFilter::EWA || (s.maxAnisotropy > 1.0f && usesMipmaps(s.minFilter))))
-      return false;  // footprints of their own: lane by lane
-    const MipChoice m = chooseMip(tex, s, lambdaIso);
-    if (rgba8) {  // sampleChosen, four lanes at a time
-      const TextureLevel& lower = tex.level(m.level);
-      if (m.next >= 0 && m.linear && repeatsPow2(lower, s)) {  // both levels' footprints at once
-        const TextureLevel& upper = tex.level(m.next);
-        if (repeatsPow2(upper, s) &&
-            filter::trilinearQuadRepeatPow2({lower.texels.data(), lower.width, lower.height},
-                                            {upper.texels.data(), upper.width, upper.height}, m.weight, c, lanes, out))
-          return true;
-      }
-      filterQuadRgba8(lower, s, c, lanes, m.linear, out);
-      if (m.next < 0) return true;
-      vec4 next[4];
-      filterQuadRgba8(tex.level(m.next), s, c, lanes, m.linear, next);
-      for (int k = 0; k < 4; ++k)
-        if (lanes & (1u << k)) out[k] = (1.0f - m.weight) * out[k] + m.weight * next[k];
-      return true;
+  // As sample2D: lambda from the quad's derivatives.
+  const TextureLevel& base = tex.level(tex.baseLevel());
+  const vec2 size(float(base.width), float(base.height));
+  const vec2 dx = dPdx * size, dy = dPdy * size;
+  const float px2 = dot(dx, dx), py2 = dot(dy, dy);
+  const float lambdaIso = log2Rho(s, std::max(px2, py2)) + s.lodBias + bias;
+  const bool minifying = std::clamp(lambdaIso, s.minLod, s.maxLod) > 0.0f;
+  if (minifying && (s.minFilter == MinFilter::EWA || (s.maxAnisotropy > 1.0f && usesMipmaps(s.minFilter)))) {
+    for (int k = 0; k < 4; ++k)  // footprints of their own: lane by lane
+      if (lanes & (1u << k)) out[k] = sample2D(tex, s, c[k], dPdx, dPdy, bias, 0, ivec2(0), false, 0.0f);
+    return;
+  }
+  const MipChoice m = chooseMip(tex, s, lambdaIso);
+  if (!tex.isFloat() && !tex.isSrgb() && s.wrapS != Wrap::ClampToBorder && s.wrapT != Wrap::ClampToBorder) {
+    // RGBA8: sampleChosen, four lanes at a time
+    const TextureLevel& lower = tex.level(m.level);
+    if (m.next >= 0 && m.linear && repeatsPow2(lower, s)) {  // both levels' footprints at once
+      const TextureLevel& upper = tex.level(m.next);
+      if (repeatsPow2(upper, s) &&
+          filter::trilinearQuadRepeatPow2({lower.texels.data(), lower.width, lower.height},
+                                          {upper.texels.data(), upper.width, upper.height}, m.weight, c, lanes, out))
+        return;
     }
+    filterQuadRgba8(lower, s, c, lanes, m.linear, out);
+    if (m.next < 0) return;
+    vec4 next[4];
+    filterQuadRgba8(tex.level(m.next), s, c, lanes, m.linear, next);
+    for (int k = 0; k < 4; ++k)
+      if (lanes & (1u << k)) out[k] = (1.0f - m.weight) * out[k] + m.weight * next[k];
+    return;
+  }
+  withDecoder(tex, [&](const auto& decode) {
     for (int k = 0; k < 4; ++k)
       if (lanes & (1u << k))
         out[k] = sampleChosen(m, [&](int lv, bool linear) {
-        return filterLevel2D(tex, tex.level(lv), s, decode, c[k], 0, linear, ivec2(0));
-      });
-    return true;
+          return filterLevel2D(tex, tex.level(lv), s, decode, c[k], 0, linear, ivec2(0));
+        });
   });
-  if (!shared)
-    for (int k = 0; k < 4; ++k)
-      if (lanes & (1u << k)) out[k] = sample2D(tex, s, c[k], dPdx, dPdy, bias, 0, ivec2(0), false, 0.0f);
 }
 
 // Scales a derivative by the base level's size in each filtered dimension.

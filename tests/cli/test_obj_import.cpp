@@ -377,17 +377,20 @@ TEST(ObjTexture, SubfolderObjFindsItsMtlAndTexture) {
 
 const std::string kGoodTriangles = "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n";
 
-// tinyobjloader reads "nan" as 0 (its number parser knows no NaN), so NaN cannot reach a mesh
-// from OBJ text; this checks such files load and render, and NanPositionsRenderThroughTheLibrary
+// A coordinate that is not a finite number ("nan", "inf" spelled out) is an error at its line:
+// the reader refuses NaN, so NaN cannot reach a mesh from OBJ text; NanPositionsRenderThroughTheLibrary
 // puts real NaNs through the same render path the CLI uses.
-TEST(ObjDegenerate, NanCoordinatesRender) {
+TEST(ObjDegenerate, NanCoordinatesAreAnError) {
   const fs::path dir = scratchDir();
   writeFile(dir / "nan.obj", kGoodTriangles +
                                  "v nan nan nan\nv NaN 0 0\nv 0 -nan 1\n"
                                  "f 1 2 4\nf 4 5 6\nf 2 3 6\n");
   const RunResult r = runTexel(dir, {"render", "nan.obj", "-o", "nan.png", "--size", "64x64", "--quiet"});
-  EXPECT_EQ(r.status, 0) << r;
-  EXPECT_EQ(loadImage((dir / "nan.png").string()).width(), 64);
+  EXPECT_EQ(r.status, 2) << r;
+  const std::vector<std::string> lines = r.errLines();
+  ASSERT_EQ(lines.size(), 1u) << r;
+  EXPECT_NE(lines[0].find("nan.obj:5: v: 'nan' is not a finite number"), std::string::npos) << r;
+  EXPECT_FALSE(fs::exists(dir / "nan.png"));
 }
 
 TEST(ObjDegenerate, NanPositionsRenderThroughTheLibrary) {

@@ -15,7 +15,9 @@
 #include "texel/scene/camera.hpp"
 #include "texel/shading/basic.hpp"
 #include "texel/shading/bump.hpp"
+#include "texel/shading/environment.hpp"
 #include "texel/texture/sample.hpp"
+#include "texel/texture/texture_unit.hpp"
 
 namespace texel {
 namespace {
@@ -83,16 +85,24 @@ struct SphereDraw {
     projection = c.projection(97.0f / 61.0f);
   }
 
+  // The sphere's triangles with these vertex arrays (the basic shaders' attributes by
+  // default), depth-tested, at 97 x 61 on `threads` threads.
   template <class S>
-  Picture draw(const typename S::Uniforms& u, CullFace cull = CullFace::None) const {
-    Context ctx(2);
-    Framebuffer fb(97, 61);
-    fb.clearColor(vec4(0.1f, 0.2f, 0.3f, 1.0f));
-    fb.clearDepth(1.0f);
+  Picture draw(const typename S::Uniforms& u, CullFace cull = CullFace::None, const VertexArray* arrays = nullptr,
+               int threads = 2) const {
     DrawState st;
     st.depth = {true, DepthFunc::Less, true};
     st.cull = cull;
-    texel::draw<S>(ctx, fb, st, va, u, DrawCall::elements(mesh.indices));
+    return drawWith<S>(st, arrays ? *arrays : va, u, DrawCall::elements(mesh.indices), threads);
+  }
+  template <class S>
+  static Picture drawWith(const DrawState& st, const VertexArray& arrays, const typename S::Uniforms& u,
+                          const DrawCall& call, int threads) {
+    Context ctx(threads);
+    Framebuffer fb(97, 61);
+    fb.clearColor(vec4(0.1f, 0.2f, 0.3f, 1.0f));
+    fb.clearDepth(1.0f);
+    texel::draw<S>(ctx, fb, st, arrays, u, call);
     return pictureOf(fb);
   }
 };
@@ -163,23 +173,115 @@ TEST(QuadShaders, BlinnBumpMatchesItsPerLaneForm) {
   u.height = &height;
   u.texelStep = 1.0f / 64.0f;
   u.eye = vec3(1.2f, 0.9f, 2.6f);
-  auto draw = [&](auto shader) {
-    using S = decltype(shader);
-    Context ctx(1);
-    Framebuffer fb(97, 61);
-    fb.clearColor(vec4(0, 0, 0, 1));
-    fb.clearDepth(1.0f);
-    DrawState st;
-    st.depth = {true, DepthFunc::Less, true};
-    st.cull = CullFace::Back;
-    texel::draw<S>(ctx, fb, st, va, u, DrawCall::elements(scene.mesh.indices));
-    return pictureOf(fb);
-  };
   for (const SamplerState& s : samplers()) {
     u.sampler = s;
-    EXPECT_EQ(differing(draw(shaders::BlinnBump{}), draw(PerLane<shaders::BlinnBump>{})), 0u)
+    EXPECT_EQ(differing(scene.draw<shaders::BlinnBump>(u, CullFace::Back, &va, 1),
+                        scene.draw<PerLane<shaders::BlinnBump>>(u, CullFace::Back, &va, 1)),
+              0u)
         << "wrap " << int(s.wrapS) << ", min filter " << int(s.minFilter);
   }
+}
+
+TEST(QuadShaders, ReflectionMapMatchesItsPerLaneForm) {
+  const SphereDraw scene;
+  VertexArray va;
+  va.setAttrib<vec3>(0, std::span<const vec3>(scene.mesh.positions), 3);
+  va.setAttrib<vec3>(1, std::span<const vec3>(scene.mesh.normals), 3);
+  constexpr int kSize = 16;
+  std::mt19937 rng(12);
+  std::vector<vec4> faces(size_t(kSize) * kSize * 6);
+  for (vec4& t : faces) t = vec4(float(rng() % 256), float(rng() % 256), float(rng() % 256), 255.0f) / 255.0f;
+  TextureCube cube(InternalFormat::RGBA8);
+  cube.setLevel(0, kSize, faces);
+  cube.generateMipmaps();
+  shaders::ReflectionMap::Uniforms u;
+  u.view = scene.view;
+  u.projection = scene.projection;
+  u.invViewRotation = glm::transpose(mat3(u.view));
+  u.environment = &cube;
+  for (bool seamless : {true, false}) {
+    for (const SamplerState& s : samplers()) {
+      u.sampler = s;
+      u.sampler.cubeMapSeamless = seamless;
+      EXPECT_EQ(differing(scene.draw<shaders::ReflectionMap>(u, CullFace::None, &va, 1),
+                          scene.draw<PerLane<shaders::ReflectionMap>>(u, CullFace::None, &va, 1)),
+                0u)
+          << "seamless " << seamless << ", wrap " << int(s.wrapS) << ", min filter " << int(s.minFilter);
+    }
+  }
+}
+
+// GLSL's sampler uniforms (texture_unit.hpp) in both forms, bound and unbound.
+struct TwoSamplers {
+  struct Uniforms {
+    mat4 mvp;
+    Sampler2D diffuse, detail;
+  };
+  struct Varyings {
+    vec2 uv;
+  };
+  static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) {
+    gl.position = u.mvp * vec4(vec3(in[shaders::kPosition]), 1.0f);
+    return {vec2(in[shaders::kTexCoord]) * 3.0f};
+  }
+  static vec2 detailCoord(const Varyings& v) { return v.uv * 5.0f + vec2(0.25f, 0.5f); }
+  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
+    return texture(u.diffuse, f, &Varyings::uv) * texture(u.detail, f, [](const Varyings& v) { return detailCoord(v); });
+  }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+    vec4 detail[4];
+    texture(u.diffuse, q, &Varyings::uv, color);
+    texture(u.detail, q, [](const Varyings& v) { return detailCoord(v); }, detail);
+    q.forEachLane([&](int l) { color[l] *= detail[l]; });
+  }
+};
+
+TEST(QuadShaders, SamplerUniformsMatchThePerLaneForm) {
+  const SphereDraw scene;
+  const Texture2D a = noiseTexture(64, 64, 21), b = noiseTexture(16, 32, 22);
+  SamplerState clamp;
+  clamp.wrapS = clamp.wrapT = Wrap::ClampToEdge;
+  TwoSamplers::Uniforms u{scene.projection * scene.view, Sampler2D(a), Sampler2D(b, clamp)};
+  EXPECT_EQ(differing(scene.draw<TwoSamplers>(u), scene.draw<PerLane<TwoSamplers>>(u)), 0u) << "bound";
+  u.detail = Sampler2D();  // unbound: (0, 0, 0, 1)
+  EXPECT_EQ(differing(scene.draw<TwoSamplers>(u), scene.draw<PerLane<TwoSamplers>>(u)), 0u) << "unbound";
+}
+
+// gl_FragCoord, gl_FrontFacing and gl_PointCoord as colours, in both forms.
+struct BuiltIns {
+  struct Uniforms {
+    mat4 mvp;
+  };
+  struct Varyings {
+    float unused;
+  };
+  static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) {
+    gl.position = u.mvp * vec4(vec3(in[shaders::kPosition]), 1.0f);
+    return {0.0f};
+  }
+  static vec4 color(vec4 c, bool front, vec2 point) {
+    return vec4(glm::fract(c.x / 7.0f) + point.x, glm::fract(c.y / 5.0f) + point.y, c.z, c.w * 0.25f + (front ? 0.5f : 0.0f));
+  }
+  static vec4 fragment(const Uniforms&, Fragment<Varyings>& f) { return color(f.fragCoord, f.frontFacing, f.pointCoord); }
+  static void fragmentQuad(const Uniforms&, QuadFragment<Varyings>& q, vec4 out[4]) {
+    q.forEachLane([&](int l) { out[l] = color(q.fragCoord(l), q.frontFacing, q.isPoint ? q.pointCoord(l) : vec2(0)); });
+  }
+};
+
+TEST(QuadShaders, BuiltInsMatchThePerLaneForm) {
+  const SphereDraw scene;
+  const BuiltIns::Uniforms u{scene.projection * scene.view};
+  EXPECT_EQ(differing(scene.draw<BuiltIns>(u), scene.draw<PerLane<BuiltIns>>(u)), 0u) << "triangles";
+  DrawState points;
+  points.primitive = Primitive::Points;
+  points.pointSize = 6.5f;
+  const DrawCall all = DrawCall::arrays(0, scene.mesh.positions.size());
+  const Picture quadForm = SphereDraw::drawWith<BuiltIns>(points, scene.va, u, all, 1);
+  EXPECT_EQ(differing(quadForm, SphereDraw::drawWith<PerLane<BuiltIns>>(points, scene.va, u, all, 1)), 0u) << "points";
+  size_t drawn = 0;
+  const uint32_t background = packRGBA8(vec4(0.1f, 0.2f, 0.3f, 1.0f));
+  for (uint32_t c : quadForm.color) drawn += c != background;
+  EXPECT_GT(drawn, 500u);  // the points are there
 }
 
 // A shader that discards by a rule of the lane's own values, in both forms: discarded lanes

@@ -354,5 +354,38 @@ TEST(VertexArrayDraw, NoEnabledArraysOnlyVertexIdVaries) {
   EXPECT_EQ(fragments.load(), 64);
 }
 
+TEST(VertexArrayFetch, FetchEnabledRereadsOnlyTheEnabledAttributes) {
+  // What draw() does within a chunk: fetch() the first vertex, fetchEnabled() the rest. Every
+  // vertex must read as a fresh fetch() reads it, of every size, with a disabled attribute's
+  // current value and a normalized byte attribute beside the floats.
+  const std::vector<float> pos = {1, 2, 3, 4, 5, 6, 7, 8, 9};        // size 3
+  const std::vector<float> uv = {0.5f, 0.25f, -1, 0.75f, 1.5f, -1, 2, 3, -1};  // size 2, stride 12
+  const std::vector<float> single = {10, 20, 30};                     // size 1
+  const std::vector<uint8_t> color = {255, 0, 51, 102, 0, 255, 204, 153, 17, 34, 68, 136};
+  VertexArray va;
+  va.setAttrib<float>(0, pos, 3);
+  va.setAttrib<float>(1, uv, 2, AttribType::Float, false, 12, 0);
+  va.setAttrib<float>(3, single, 1);
+  va.setAttrib<uint8_t>(5, color, 4, AttribType::UnsignedByte, true);
+  va.setCurrentValue(2, vec4(0.1f, 0.2f, 0.3f, 0.4f));  // attribute 2 is disabled
+  VertexIn chunk;
+  for (uint32_t v = 0; v < 3; ++v) {
+    if (v == 0)
+      va.fetch(v, chunk);
+    else
+      va.fetchEnabled(v, chunk);
+    VertexIn fresh;
+    va.fetch(v, fresh);
+    EXPECT_EQ(chunk.vertexID, v);
+    for (int i = 0; i < VertexIn::kMaxAttribs; ++i)
+      EXPECT_EQ(chunk[i], fresh[i]) << "vertex " << v << ", attribute " << i;
+  }
+  EXPECT_EQ(chunk[0], vec4(7, 8, 9, 1));
+  EXPECT_EQ(chunk[1], vec4(2, 3, 0, 1));
+  EXPECT_EQ(chunk[2], vec4(0.1f, 0.2f, 0.3f, 0.4f));
+  EXPECT_EQ(chunk[3], vec4(30, 0, 0, 1));
+  EXPECT_EQ(chunk[5], vec4(17, 34, 68, 136) / 255.0f);
+}
+
 }  // namespace
 }  // namespace rt

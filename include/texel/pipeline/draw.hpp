@@ -66,6 +66,13 @@ inline constexpr size_t kPositionFloats = 4;
 inline constexpr size_t kPointSizeFloat = 4;
 inline constexpr size_t kVaryingsOffset = 5;
 
+// A shaded vertex's clip outcode and, when that is 0, its window coordinates.
+struct WindowCoords {
+  float x = 0, y = 0, z = 0, invW = 0;
+  unsigned outcode = 0;
+  setup::WindowVertex at(const float* varyings) const { return {x, y, z, invW, varyings}; }
+};
+
 struct Viewport {
   float x, y, w, h, n, f;
   // §13.8: x_w = (w/2) x_ndc + (x + w/2), y_w likewise, z_w = ((f - n)/2) z_ndc + (n + f)/2,
@@ -75,6 +82,18 @@ struct Viewport {
     const float invW = 1.0f / clipPos[3];
     return {std::fma(clipPos[0] * invW, 0.5f * w, x + 0.5f * w), std::fma(clipPos[1] * invW, 0.5f * h, y + 0.5f * h),
             std::fma(clipPos[2] * invW, 0.5f * (f - n), 0.5f * (n + f)), invW, varyings};
+  }
+  WindowCoords windowCoords(const float* clipPos, unsigned outcode) const {
+    WindowCoords c;
+    c.outcode = outcode;
+    if (outcode == 0) {
+      const setup::WindowVertex v = toWindow(clipPos, nullptr);
+      c.x = v.x;
+      c.y = v.y;
+      c.z = v.z;
+      c.invW = v.invW;
+    }
+    return c;
   }
 };
 
@@ -110,28 +129,6 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   }
   if (call.count == 0 || lo >= hi) return;
 
-  // --- Vertex shader over every vertex in [lo, hi), in parallel chunks. ---
-  const size_t vertexCount = hi - lo;
-  std::vector<float> shaded(vertexCount * S);
-  constexpr size_t kChunk = 1024;
-  ctx.pool().parallelFor((vertexCount + kChunk - 1) / kChunk, [&](size_t chunk) {
-    VertexIn in;
-    const size_t end = std::min(vertexCount, (chunk + 1) * kChunk);
-    for (size_t i = chunk * kChunk; i < end; ++i) {
-      va.fetch(uint32_t(lo + i), in);
-      VertexOut gl;
-      const V varyings = Shader::vertex(uniforms, in, gl);
-      float* out = &shaded[i * S];
-      for (int c = 0; c < 4; ++c) out[c] = gl.position[c];
-      out[detail::kPointSizeFloat] = gl.pointSize > 0.0f ? gl.pointSize : st.pointSize;
-      if constexpr (N > 0) std::memcpy(out + detail::kVaryingsOffset, &varyings, sizeof(V));
-    }
-  });
-  auto vertexAt = [&](size_t i) -> const float* {
-    const size_t index = indexed ? call.indices[i] : call.first + i;
-    return &shaded[(index - lo) * S];
-  };
-
   // --- Raster area: the framebuffer, cut by the scissor and the viewport. ---
   int rx0 = 0, ry0 = 0, rx1 = fb.width(), ry1 = fb.height();
   if (st.scissor.width > 0 && st.scissor.height > 0) {
@@ -153,14 +150,50 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
                             std::clamp(st.depthRangeNear, 0.0f, 1.0f), std::clamp(st.depthRangeFar, 0.0f, 1.0f)};
   const clip::Planes planes = clip::Planes::forViewport(vpRect.width, vpRect.height);
 
-  // --- Primitive assembly, clipping and set-up, serially in submission order. ---
-  std::vector<setup::Triangle<N>> tris;
-  tris.reserve(st.primitive == Primitive::Triangles ? call.count / 3 : call.count * 2);
+  // --- Vertex shader over every vertex in [lo, hi), in parallel chunks. ---
+  const size_t vertexCount = hi - lo;
+  std::vector<float> shaded(vertexCount * S);
+  // For triangles, each vertex's outcode and (inside the clip volume) window coordinates
+  // once, not once per triangle that shares it.
+  const bool triangles = st.primitive == Primitive::Triangles;
+  std::vector<detail::WindowCoords> windowed(triangles ? vertexCount : 0);
+  constexpr size_t kChunk = 1024;
+  ctx.pool().parallelFor((vertexCount + kChunk - 1) / kChunk, [&](size_t chunk) {
+    VertexIn in;
+    const size_t end = std::min(vertexCount, (chunk + 1) * kChunk);
+    for (size_t i = chunk * kChunk; i < end; ++i) {
+      if (i == chunk * kChunk)
+        va.fetch(uint32_t(lo + i), in);
+      else
+        va.fetchEnabled(uint32_t(lo + i), in);  // the disabled attributes' values stay
+      VertexOut gl;
+      const V varyings = Shader::vertex(uniforms, in, gl);
+      float* out = &shaded[i * S];
+      for (int c = 0; c < 4; ++c) out[c] = gl.position[c];
+      out[detail::kPointSizeFloat] = gl.pointSize > 0.0f ? gl.pointSize : st.pointSize;
+      if constexpr (N > 0) std::memcpy(out + detail::kVaryingsOffset, &varyings, sizeof(V));
+      if (triangles) windowed[i] = vp.windowCoords(out, planes.outcode(out));
+    }
+  });
+  auto slotOf = [&](size_t i) { return (indexed ? call.indices[i] : call.first + i) - lo; };
+  auto vertexAt = [&](size_t i) -> const float* { return &shaded[slotOf(i) * S]; };
+
+  // --- Primitive assembly, clipping and set-up, in parallel chunks of primitives. ---
+  // Chunk c's set-up triangles go to parts[c] in the chunk's order, so the concatenation of
+  // the parts is the submission order whatever the thread count. A triangle is named by
+  // (c << 16) | its index in parts[c]: a chunk of kPrimitiveChunk primitives gives at most 7
+  // triangles each (a triangle clipped to a nonagon), fewer than 2^16.
+  constexpr size_t kPrimitiveChunk = 2048;
+  static_assert(kPrimitiveChunk * (clip::Polygon<C>::kMax - 2) < (size_t(1) << 16));
+  const size_t verticesPerPrimitive = st.primitive == Primitive::Triangles ? 3 : st.primitive == Primitive::Lines ? 2 : 1;
+  const size_t primitives = call.count / verticesPerPrimitive;
+  const size_t chunks = (primitives + kPrimitiveChunk - 1) / kPrimitiveChunk;
+  std::vector<std::vector<setup::Triangle<N>>> parts(chunks);
   auto finite = [](const float* p) {
     return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) && std::isfinite(p[3]);
   };
-  auto emit = [&](setup::WindowVertex a, setup::WindowVertex b, setup::WindowVertex c, const float* provoking,
-                  CullFace cull) -> bool {
+  auto emit = [&](std::vector<setup::Triangle<N>>& tris, setup::WindowVertex a, setup::WindowVertex b,
+                  setup::WindowVertex c, const float* provoking, CullFace cull) -> bool {
     setup::Triangle<N> t;
     if (setup::triangle<N>(a, b, c, provoking, cull, st.frontFace, rx0, ry0, rx1, ry1, t) != setup::Result::Kept)
       return false;
@@ -168,17 +201,19 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
     return true;
   };
 
-  if (st.primitive == Primitive::Triangles) {
+  auto assembleTriangles = [&](size_t begin, size_t end, std::vector<setup::Triangle<N>>& tris) {
     clip::Polygon<C> poly;
-    for (size_t i = 0; i + 3 <= call.count; i += 3) {
-      const float* v[3] = {vertexAt(i), vertexAt(i + 1), vertexAt(i + 2)};
+    for (size_t i = 3 * begin; i < 3 * end; i += 3) {
+      const size_t slot[3] = {slotOf(i), slotOf(i + 1), slotOf(i + 2)};
+      const float* v[3] = {&shaded[slot[0] * S], &shaded[slot[1] * S], &shaded[slot[2] * S]};
       if (!finite(v[0]) || !finite(v[1]) || !finite(v[2])) continue;
       const float* provoking = v[2] + detail::kVaryingsOffset;  // GL_LAST_VERTEX_CONVENTION
-      const unsigned o0 = planes.outcode(v[0]), o1 = planes.outcode(v[1]), o2 = planes.outcode(v[2]);
+      const detail::WindowCoords& c0 = windowed[slot[0]], &c1 = windowed[slot[1]], &c2 = windowed[slot[2]];
+      const unsigned o0 = c0.outcode, o1 = c1.outcode, o2 = c2.outcode;
       if (o0 & o1 & o2) continue;  // wholly outside one plane
       if (!(o0 | o1 | o2)) {
-        emit(vp.toWindow(v[0], v[0] + detail::kVaryingsOffset), vp.toWindow(v[1], v[1] + detail::kVaryingsOffset),
-             vp.toWindow(v[2], v[2] + detail::kVaryingsOffset), provoking, st.cull);
+        emit(tris, c0.at(v[0] + detail::kVaryingsOffset), c1.at(v[1] + detail::kVaryingsOffset),
+             c2.at(v[2] + detail::kVaryingsOffset), provoking, st.cull);
         continue;
       }
       poly.count = 3;
@@ -195,11 +230,12 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
         for (size_t c = 0; c < C; ++c) clipped[size_t(k)][c] = float(poly.v[size_t(k)][c]);
       const setup::WindowVertex w0 = vp.toWindow(clipped[0].data(), clipped[0].data() + 4);
       for (int k = 1; k + 1 < poly.count; ++k)
-        emit(w0, vp.toWindow(clipped[size_t(k)].data(), clipped[size_t(k)].data() + 4),
+        emit(tris, w0, vp.toWindow(clipped[size_t(k)].data(), clipped[size_t(k)].data() + 4),
              vp.toWindow(clipped[size_t(k + 1)].data(), clipped[size_t(k + 1)].data() + 4), provoking, st.cull);
     }
-  } else if (st.primitive == Primitive::Points) {
-    for (size_t i = 0; i < call.count; ++i) {
+  };
+  auto assemblePoints = [&](size_t begin, size_t end, std::vector<setup::Triangle<N>>& tris) {
+    for (size_t i = begin; i < end; ++i) {
       const float* v = vertexAt(i);
       if (!finite(v)) continue;
       // §14.4: a point is discarded when its centre is outside the clip volume.
@@ -225,8 +261,8 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
         return p;
       };
       const size_t first = tris.size();
-      emit(corner(0, 0), corner(fw, 0), corner(fw, fw), varyings, CullFace::None);
-      emit(corner(0, 0), corner(fw, fw), corner(0, fw), varyings, CullFace::None);
+      emit(tris, corner(0, 0), corner(fw, 0), corner(fw, fw), varyings, CullFace::None);
+      emit(tris, corner(0, 0), corner(fw, fw), corner(0, fw), varyings, CullFace::None);
       for (size_t k = first; k < tris.size(); ++k) {
         tris[k].frontFacing = true;
         tris[k].isPoint = true;
@@ -235,10 +271,12 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
         tris[k].pointSize = size;
       }
     }
-  } else {  // Lines: §14.5, each segment a parallelogram of lineWidth across its minor axis.
+  };
+  // Lines: §14.5, each segment a parallelogram of lineWidth across its minor axis.
+  auto assembleLines = [&](size_t begin, size_t end, std::vector<setup::Triangle<N>>& tris) {
     const float width = std::clamp(st.lineWidth, 1.0f, 64.0f);
     std::array<float, C> a, b;
-    for (size_t i = 0; i + 1 < call.count; i += 2) {
+    for (size_t i = 2 * begin; i < 2 * end; i += 2) {
       const float* v[2] = {vertexAt(i), vertexAt(i + 1)};
       if (!finite(v[0]) || !finite(v[1])) continue;
       float t0, t1;
@@ -261,24 +299,38 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
       };
       const float* provoking = v[1] + detail::kVaryingsOffset;
       const size_t first = tris.size();
-      emit(offset(p, -ox, -oy), offset(q, -ox, -oy), offset(q, ox, oy), provoking, CullFace::None);
-      emit(offset(p, -ox, -oy), offset(q, ox, oy), offset(p, ox, oy), provoking, CullFace::None);
+      emit(tris, offset(p, -ox, -oy), offset(q, -ox, -oy), offset(q, ox, oy), provoking, CullFace::None);
+      emit(tris, offset(p, -ox, -oy), offset(q, ox, oy), offset(p, ox, oy), provoking, CullFace::None);
       for (size_t k = first; k < tris.size(); ++k) tris[k].frontFacing = true;  // lines face the viewer
     }
-  }
-  if (tris.empty()) return;
+  };
+  ctx.pool().parallelFor(chunks, [&](size_t c) {
+    const size_t first = c * kPrimitiveChunk, last = std::min(primitives, first + kPrimitiveChunk);
+    std::vector<setup::Triangle<N>>& tris = parts[c];
+    tris.reserve((last - first) * (st.primitive == Primitive::Triangles ? 1 : 2));
+    if (st.primitive == Primitive::Triangles)
+      assembleTriangles(first, last, tris);
+    else if (st.primitive == Primitive::Points)
+      assemblePoints(first, last, tris);
+    else
+      assembleLines(first, last, tris);
+  });
 
-  // --- Binning: each triangle's bounding box onto the tiles it touches. ---
+  // --- Binning: each triangle's bounding box onto the tiles it touches, in submission order. ---
   const int tilesX = (fb.width() + kTileSize - 1) / kTileSize, tilesY = (fb.height() + kTileSize - 1) / kTileSize;
   auto& bins = ctx.bins();
   bins.resize(size_t(tilesX) * size_t(tilesY));
   for (auto& bin : bins) bin.clear();
-  for (size_t i = 0; i < tris.size(); ++i) {
-    const setup::Triangle<N>& t = tris[i];
-    for (int ty = t.minY / kTileSize; ty <= t.maxY / kTileSize; ++ty)
-      for (int tx = t.minX / kTileSize; tx <= t.maxX / kTileSize; ++tx)
-        bins[size_t(ty) * size_t(tilesX) + size_t(tx)].push_back(uint32_t(i));
-  }
+  bool any = false;
+  for (size_t c = 0; c < chunks; ++c)
+    for (size_t i = 0; i < parts[c].size(); ++i) {
+      const setup::Triangle<N>& t = parts[c][i];
+      any = true;
+      for (int ty = t.minY / kTileSize; ty <= t.maxY / kTileSize; ++ty)
+        for (int tx = t.minX / kTileSize; tx <= t.maxX / kTileSize; ++tx)
+          bins[size_t(ty) * size_t(tilesX) + size_t(tx)].push_back(uint32_t(c << 16 | i));
+    }
+  if (!any) return;
 
   // --- Rasterization: a tile per task; within a tile, triangles in submission order. ---
   ctx.pool().parallelFor(bins.size(), [&](size_t tile) {
@@ -288,7 +340,7 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
     const raster::TileRect r{std::max(rx0, tx * kTileSize), std::max(ry0, ty * kTileSize),
                              std::min(rx1, (tx + 1) * kTileSize), std::min(ry1, (ty + 1) * kTileSize)};
     if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
-    for (uint32_t index : bin) raster::rasterizeTriangle<Shader, N>(tris[index], r, st, uniforms, fb);
+    for (uint32_t name : bin) raster::rasterizeTriangle<Shader, N>(parts[name >> 16][name & 0xffffu], r, st, uniforms, fb);
   });
 }
 

@@ -100,6 +100,12 @@ struct Fragment {
   auto dFdy(Fn&& fn) const { return fn((*quad)[0]) - fn((*quad)[2]); }
 };
 
+// §14.4: gl_PointCoord of a fragment at window position c of a point centred at (x, y) of the
+// given size, origin at the point's upper left.
+inline vec2 pointCoordOf(vec4 c, float x, float y, float size) {
+  return vec2(0.5f + (c.x - x) / size, 0.5f - (c.y - y) / size);
+}
+
 // The whole quad, for a shader's optional quad form (draw.hpp): all four lanes' varyings and
 // built-ins at once, so that what the lanes share (a 2D lookup's lambda and levels) is computed
 // once, without QuadScratch's bookkeeping:
@@ -110,11 +116,20 @@ template <class V>
 struct QuadFragment {
   const std::array<V, 4>* quad = nullptr;
   unsigned lanes = 0xfu;       // bit k: lane k runs (covered, past the depth test)
-  vec4 fragCoord[4]{};         // gl_FragCoord per lane
+  int x = 0, y = 0;            // window position of the quad's bottom-left pixel (lane 2)
+  const float* z = nullptr;    // window depth per lane
+  const float* oneOverW = nullptr;  // 1 / w_clip per lane
   bool frontFacing = true;     // gl_FrontFacing (one triangle: the same for every lane)
-  vec2 pointCoord[4]{};        // gl_PointCoord per lane (points only)
+  bool isPoint = false;
+  float pointX = 0, pointY = 0, pointSize = 0;  // the point's window centre and size (points)
   unsigned discarded = 0;      // bit k: lane k called discard
 
+  // gl_FragCoord of a lane: the pixel centre, depth, 1/w (lanes in Fragment's order).
+  vec4 fragCoord(int lane) const {
+    return vec4(float(x + (lane & 1)) + 0.5f, float(y + 1 - (lane >> 1)) + 0.5f, z[lane], oneOverW[lane]);
+  }
+  // gl_PointCoord of a lane (points only).
+  vec2 pointCoord(int lane) const { return pointCoordOf(fragCoord(lane), pointX, pointY, pointSize); }
   const V& in(int lane) const { return (*quad)[size_t(lane)]; }
   bool runs(int lane) const { return (lanes >> lane) & 1u; }
   void discard(int lane) { discarded |= 1u << lane; }

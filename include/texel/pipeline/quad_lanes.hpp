@@ -34,6 +34,17 @@ struct Lanes4 {
   friend Lanes4 operator/(Lanes4 a, Lanes4 b) { return {_mm_div_ps(a.v, b.v)}; }
 };
 
+// Four values of each of four lanes, v[j] holding value j of every lane: stores lane l's four
+// values at out[l][0..3] (a 4x4 transpose).
+inline void storeTransposed(const Lanes4 v[4], float out[4][4]) {
+  __m128 a = v[0].v, b = v[1].v, c = v[2].v, d = v[3].v;
+  _MM_TRANSPOSE4_PS(a, b, c, d);
+  _mm_storeu_ps(out[0], a);
+  _mm_storeu_ps(out[1], b);
+  _mm_storeu_ps(out[2], c);
+  _mm_storeu_ps(out[3], d);
+}
+
 // A per-lane condition: all ones where it holds.
 struct Mask4 {
   __m128 m;
@@ -77,6 +88,11 @@ struct Lanes4 {
   friend Lanes4 operator*(Lanes4 a, Lanes4 b) { return zip(a, b, [](float x, float y) { return x * y; }); }
   friend Lanes4 operator/(Lanes4 a, Lanes4 b) { return zip(a, b, [](float x, float y) { return x / y; }); }
 };
+
+inline void storeTransposed(const Lanes4 v[4], float out[4][4]) {
+  for (int l = 0; l < 4; ++l)
+    for (int j = 0; j < 4; ++j) out[l][j] = v[j].v[l];
+}
 
 struct Mask4 {
   unsigned m;  // bit k: lane k

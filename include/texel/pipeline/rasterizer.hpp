@@ -6,6 +6,7 @@
 // helper invocations whose results are only used for derivatives, as on a GPU.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -96,21 +97,46 @@ inline unsigned lanesInside(const TileRect& r, int qx, int qy) {
   return (left & top) | (right & top) << 1 | (left & bottom) << 2 | (right & bottom) << 3;
 }
 
-// §14.4: gl_PointCoord of a fragment of a point, origin at the upper left.
-template <int N>
-vec2 pointCoord(const setup::Triangle<N>& t, vec4 fragCoord) {
-  return vec2(0.5f + (fragCoord.x - t.pointX) / t.pointSize, 0.5f - (fragCoord.y - t.pointY) / t.pointSize);
-}
-
 // Whether a shader has the optional quad form (QuadFragment in fragment.hpp).
 template <class Shader>
 concept HasQuadForm = requires(const typename Shader::Uniforms& u, QuadFragment<typename Shader::Varyings>& q,
                                vec4* colors) { Shader::fragmentQuad(u, q, colors); };
+// A triangle's interpolation planes with each value already in all four lanes: made once per
+// triangle and tile, used by every quad.
+template <int N>
+struct LanePlanes {
+  Lanes4 invArea, z0, dz1, dz2, invW0, invW1, invW2;
+  Lanes4 a0[N > 0 ? N : 1], d1[N > 0 ? N : 1], d2[N > 0 ? N : 1];  // a0 holds a flat varying's value
+
+  template <class Shader>
+  static LanePlanes of(const setup::Triangle<N>& t) {
+    static constexpr auto kQualifiers = shaderQualifiers<Shader>();
+    LanePlanes p;
+    p.invArea = Lanes4::splat(t.invArea);
+    p.z0 = Lanes4::splat(t.z0);
+    p.dz1 = Lanes4::splat(t.dz1);
+    p.dz2 = Lanes4::splat(t.dz2);
+    p.invW0 = Lanes4::splat(t.invW[0]);
+    p.invW1 = Lanes4::splat(t.invW[1]);
+    p.invW2 = Lanes4::splat(t.invW[2]);
+    for (int k = 0; k < N; ++k) {
+      const bool flat = kQualifiers[size_t(k)] == Qualifier::Flat;
+      p.a0[k] = Lanes4::splat(flat ? t.flat[size_t(k)] : t.a0[size_t(k)]);
+      p.d1[k] = Lanes4::splat(t.d1[size_t(k)]);
+      p.d2[k] = Lanes4::splat(t.d2[size_t(k)]);
+    }
+    return p;
+  }
+
+ private:
+  LanePlanes() = default;
+};
+
 // Interpolates, tests and shades one quad whose lanes in `mask` are covered; e holds the
 // edge functions at the centre of its bottom-left pixel (lane 2).
 template <class Shader, int N>
-void shadeQuad(const setup::Triangle<N>& t, const DrawState& st, const typename Shader::Uniforms& u, Framebuffer& fb,
-               int qx, int qy, const int64_t e[3], const int64_t laneOffset[4][3], unsigned mask,
+void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const DrawState& st,
+               const typename Shader::Uniforms& u, Framebuffer& fb, int qx, int qy, const int64_t e[3], const int64_t laneOffset[4][3], unsigned mask,
                std::array<typename Shader::Varyings, 4>& quad, QuadScratch& scratch) {
   using V = typename Shader::Varyings;
   static constexpr Qualifiers<V> kQualifiers = shaderQualifiers<Shader>();
@@ -122,13 +148,11 @@ void shadeQuad(const setup::Triangle<N>& t, const DrawState& st, const typename 
     e1[l] = e[1] + laneOffset[l][1];
     e2[l] = e[2] + laneOffset[l][2];
   }
-  const Lanes4 invArea = Lanes4::splat(t.invArea);
-  const Lanes4 l1 = Lanes4::fromInt64(e1) * invArea, l2 = Lanes4::fromInt64(e2) * invArea;
+  const Lanes4 l1 = Lanes4::fromInt64(e1) * planes.invArea, l2 = Lanes4::fromInt64(e2) * planes.invArea;
   const Lanes4 l0 = Lanes4::splat(1.0f) - l1 - l2;
   // Within the depth range (NaN -> 0).
-  const Lanes4 zLanes = clamp01(Lanes4::splat(t.z0) + l1 * Lanes4::splat(t.dz1) + l2 * Lanes4::splat(t.dz2));
-  const Lanes4 p0 = l0 * Lanes4::splat(t.invW[0]), p1 = l1 * Lanes4::splat(t.invW[1]),
-               p2 = l2 * Lanes4::splat(t.invW[2]);
+  const Lanes4 zLanes = clamp01(planes.z0 + l1 * planes.dz1 + l2 * planes.dz2);
+  const Lanes4 p0 = l0 * planes.invW0, p1 = l1 * planes.invW1, p2 = l2 * planes.invW2;
   const Lanes4 sum = p0 + p1 + p2;
   // Perspective-correct barycentrics, eq. 14.9; where 1/w overflows (w near 1e-30 after
   // clipping) the screen-space ones stand in.
@@ -138,49 +162,71 @@ void shadeQuad(const setup::Triangle<N>& t, const DrawState& st, const typename 
   zLanes.store(z);
   sum.store(oneOverW);
   if constexpr (N > 0) {
-    alignas(16) float values[4][N];  // [lane][varying]
-    for (int k = 0; k < N; ++k) {
+    // Varying k of lane l is float k of quad[l] (Varyings is a struct of floats): four
+    // varyings at a time are transposed from across the lanes into each lane's struct.
+    auto varying = [&](int k) {
       const Qualifier q = kQualifiers[size_t(k)];
-      float lanes[4];
-      if (q == Qualifier::Flat) {
-        Lanes4::splat(t.flat[size_t(k)]).store(lanes);
-      } else {
-        const bool smooth = q == Qualifier::Smooth && perspective;
-        const Lanes4 v = Lanes4::splat(t.a0[size_t(k)]) + (smooth ? b1 : l1) * Lanes4::splat(t.d1[size_t(k)]) +
-                         (smooth ? b2 : l2) * Lanes4::splat(t.d2[size_t(k)]);
-        v.store(lanes);
-      }
-      for (int l = 0; l < 4; ++l) values[l][k] = lanes[l];
+      if (q == Qualifier::Flat) return planes.a0[k];
+      const bool smooth = q == Qualifier::Smooth && perspective;
+      return planes.a0[k] + (smooth ? b1 : l1) * planes.d1[k] + (smooth ? b2 : l2) * planes.d2[k];
+    };
+    unsigned char* lanesOut[4] = {reinterpret_cast<unsigned char*>(&quad[0]), reinterpret_cast<unsigned char*>(&quad[1]),
+                                  reinterpret_cast<unsigned char*>(&quad[2]), reinterpret_cast<unsigned char*>(&quad[3])};
+    int k = 0;
+    for (; k + 4 <= N; k += 4) {
+      const Lanes4 v[4] = {varying(k), varying(k + 1), varying(k + 2), varying(k + 3)};
+      float values[4][4];  // [lane][j]: varying k + j
+      storeTransposed(v, values);
+      for (int l = 0; l < 4; ++l) std::memcpy(lanesOut[l] + sizeof(float) * size_t(k), values[l], sizeof values[l]);
     }
-    for (int l = 0; l < 4; ++l) std::memcpy(&quad[size_t(l)], values[l], sizeof(typename Shader::Varyings));
+    for (; k < N; ++k) {
+      float lanes[4];
+      varying(k).store(lanes);
+      for (int l = 0; l < 4; ++l) std::memcpy(lanesOut[l] + sizeof(float) * size_t(k), &lanes[l], sizeof(float));
+    }
   }
-  // The depth test of every covered lane first (each is its own pixel, so this is the
-  // order-independent part), so that texture() knows which lanes will ask.
+  // The quad's pixels in the buffers: lane l is pixel l & 1 of the top row (lanes 0, 1) or of
+  // the bottom row (lanes 2, 3). (Above the framebuffer's last row the top lanes are never
+  // covered; their row pointer then stays inside the buffer.)
+  const int top = std::min(qy + 1, fb.height() - 1);
+  float* depth[2] = {fb.depthRow(top) + qx, fb.depthRow(qy) + qx};
+  uint32_t* pixels[2] = {fb.colorRow(top) + qx, fb.colorRow(qy) + qx};
   unsigned live = mask;
   if (st.depth.test) {
-    float stored[4];
-    for (int l = 0; l < 4; ++l)
-      stored[l] = mask & (1u << l) ? fb.depthRow(qy + kLaneDY[l])[qx + kLaneDX[l]] : 0.0f;
+    float stored[4] = {0, 0, 0, 0};
+    if (mask == 0xfu) {  // the common case, without a branch per lane
+      stored[0] = depth[0][0];
+      stored[1] = depth[0][1];
+      stored[2] = depth[1][0];
+      stored[3] = depth[1][1];
+    } else {
+      for (int l = 0; l < 4; ++l)
+        if (mask & (1u << l)) stored[l] = depth[l >> 1][l & 1];
+    }
     live &= depthPasses(st.depth.func, zLanes, Lanes4::load(stored));
   }
   if (!live) return;
   // The fragment's per-fragment operations: depth write, blend, colour write.
-  auto write = [&](int l, vec4 color) {
-    const int x = qx + kLaneDX[l], y = qy + kLaneDY[l];
-    if (st.depth.test && st.depth.write) fb.depthRow(y)[x] = z[l];
+  const bool depthWrite = st.depth.test && st.depth.write;
+  auto write = [&](int l, vec4 c) {
+    if (depthWrite) depth[l >> 1][l & 1] = z[l];
     if (!st.colorWrite) return;
-    uint32_t& pixel = fb.colorRow(y)[x];
-    pixel = packRGBA8(st.blend.enabled ? blend(st.blend, color, unpackRGBA8(pixel)) : color);
+    uint32_t& pixel = pixels[l >> 1][l & 1];
+    pixel = packRGBA8(st.blend.enabled ? blend(st.blend, c, unpackRGBA8(pixel)) : c);
   };
   if constexpr (HasQuadForm<Shader>) {  // the shader's quad form: all running lanes in one call
     QuadFragment<V> q;
     q.quad = &quad;
     q.lanes = live;
-    for (int l = 0; l < 4; ++l)
-      q.fragCoord[l] = vec4(float(qx + kLaneDX[l]) + 0.5f, float(qy + kLaneDY[l]) + 0.5f, z[l], oneOverW[l]);
+    q.x = qx;
+    q.y = qy;
+    q.z = z;
+    q.oneOverW = oneOverW;
     q.frontFacing = t.frontFacing;
-    if (t.isPoint)
-      for (int l = 0; l < 4; ++l) q.pointCoord[l] = pointCoord(t, q.fragCoord[l]);
+    q.isPoint = t.isPoint;
+    q.pointX = t.pointX;
+    q.pointY = t.pointY;
+    q.pointSize = t.pointSize;
     vec4 colors[4];
     Shader::fragmentQuad(u, q, colors);
     for (int l = 0; l < 4; ++l)
@@ -197,7 +243,7 @@ void shadeQuad(const setup::Triangle<N>& t, const DrawState& st, const typename 
       f.scratch = &scratch;
       f.fragCoord = vec4(float(qx + kLaneDX[l]) + 0.5f, float(qy + kLaneDY[l]) + 0.5f, z[l], oneOverW[l]);
       f.frontFacing = t.frontFacing;
-      if (t.isPoint) f.pointCoord = pointCoord(t, f.fragCoord);
+      if (t.isPoint) f.pointCoord = pointCoordOf(f.fragCoord, t.pointX, t.pointY, t.pointSize);
       const vec4 color = Shader::fragment(u, f);
       if (!f.discarded) write(l, color);
     }
@@ -216,11 +262,12 @@ void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const Dra
   if (qx0 > qx1 || qy0 > qy1) return;
 
   // One pixel's step of each edge function, and each lane's offset from lane 2.
-  int64_t stepX[3], stepY[3], laneOffset[4][3], blockMin[3], blockMax[3];
+  int64_t stepX[3], stepY[3], laneOffset[4][3], quadMax[3], blockMin[3], blockMax[3];
   for (int i = 0; i < 3; ++i) {
     stepX[i] = t.A[size_t(i)] * setup::kOne;
     stepY[i] = t.B[size_t(i)] * setup::kOne;
     for (int l = 0; l < 4; ++l) laneOffset[l][i] = stepX[i] * kLaneDX[l] + stepY[i] * kLaneDY[l];
+    quadMax[i] = std::max({laneOffset[0][i], laneOffset[1][i], laneOffset[2][i], laneOffset[3][i]});
     const int64_t dx = stepX[i] * (kBlock - 1), dy = stepY[i] * (kBlock - 1);
     blockMin[i] = std::min<int64_t>(dx, 0) + std::min<int64_t>(dy, 0);
     blockMax[i] = std::max<int64_t>(dx, 0) + std::max<int64_t>(dy, 0);
@@ -228,6 +275,7 @@ void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const Dra
 
   std::array<typename Shader::Varyings, 4> quad;
   QuadScratch scratch;
+  const LanePlanes<N> planes = LanePlanes<N>::template of<Shader>(t);
 
   for (int by = qy0; by <= qy1; by += kBlock) {
     // Edge functions at the centre of the block row's bottom-left pixel.
@@ -250,15 +298,18 @@ void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const Dra
         int64_t e[3] = {row[0], row[1], row[2]};
         for (int qx = bx; qx <= xEnd; qx += 2, e[0] += 2 * stepX[0], e[1] += 2 * stepX[1], e[2] += 2 * stepX[2]) {
           unsigned mask = inRect ? 0xfu : lanesInside(r, qx, qy);
-          if (!all) {
+          if (!all) {  // lane l is inside where E_i + offset_i - bias_i >= 0 for all three: no sign bit set
+            if (e[0] + quadMax[0] < t.bias[0] || e[1] + quadMax[1] < t.bias[1] || e[2] + quadMax[2] < t.bias[2])
+              continue;  // no lane inside one of the edges
             unsigned covered = 0;
-            for (int l = 0; l < 4; ++l)
-              covered |= unsigned(e[0] + laneOffset[l][0] >= t.bias[0] && e[1] + laneOffset[l][1] >= t.bias[1] &&
-                                  e[2] + laneOffset[l][2] >= t.bias[2])
-                         << l;
+            for (int l = 0; l < 4; ++l) {
+              const int64_t d = (e[0] + laneOffset[l][0] - t.bias[0]) | (e[1] + laneOffset[l][1] - t.bias[1]) |
+                                (e[2] + laneOffset[l][2] - t.bias[2]);
+              covered |= unsigned(d >= 0) << l;
+            }
             mask &= covered;
           }
-          if (mask) shadeQuad<Shader, N>(t, st, u, fb, qx, qy, e, laneOffset, mask, quad, scratch);
+          if (mask) shadeQuad<Shader, N>(t, planes, st, u, fb, qx, qy, e, laneOffset, mask, quad, scratch);
         }
       }
     }

@@ -57,10 +57,16 @@ class VertexArray {
 
   // Vertex fetch: attribute values of vertex `index`, converted to float as §10.3 says.
   void fetch(uint32_t index, VertexIn& out) const;
+  // The same for an `out` that a fetch() of this array filled before: only the enabled
+  // attributes are read again (the disabled ones' current values are already there).
+  void fetchEnabled(uint32_t index, VertexIn& out) const;
 
  private:
   std::array<VertexAttribPointer, VertexIn::kMaxAttribs> attribs_{};
   std::array<bool, VertexIn::kMaxAttribs> used_{};
+  std::array<uint8_t, VertexIn::kMaxAttribs> enabled_{};  // the indices i with used_[i], ascending
+  int enabledCount_ = 0;
+  void listEnabled();
   std::array<vec4, VertexIn::kMaxAttribs> current_ = [] {
     std::array<vec4, VertexIn::kMaxAttribs> a{};
     a.fill(vec4(0, 0, 0, 1));

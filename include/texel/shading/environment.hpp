@@ -34,6 +34,10 @@ struct ReflectionMap {
     const vec4 c = texture(*u.environment, u.sampler, f, [&](const Varyings& v) { return reflectedWorld(u, v); });
     return vec4(vec3(c), 1.0f);
   }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+    texture(*u.environment, u.sampler, q, [&](const Varyings& v) { return reflectedWorld(u, v); }, color);
+    q.forEachLane([&](int l) { color[l] = vec4(vec3(color[l]), 1.0f); });
+  }
 };
 
 }  // namespace texel::shaders

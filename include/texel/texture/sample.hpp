@@ -153,22 +153,27 @@ vec4 texture(const Tex& tex, const SamplerState& s, const Fragment<V>& f, Fn&& c
   const auto c = f.lane == 0 ? c0 : f.lane == 1 ? c1 : f.lane == 2 ? c2 : coord(f.in());
   return textureGrad(tex, s, c, c1 - c0, c0 - c2, bias);
 }
-// texture() in a shader's quad form: out[k] for each running lane k, exactly what the
-// per-lane texture(tex, s, f, coord, bias) gives that lane.
-template <class V>
-void texture(const Texture2D& tex, const SamplerState& s, const QuadFragment<V>& q, vec2 V::*coord, vec4 out[4],
+// texture() in a shader's quad form, the coordinate any expression of the varyings evaluated
+// once on every lane (helpers included: lanes 0-2 give the derivatives): out[k] for each
+// running lane k, exactly what the per-lane texture(tex, s, f, coord, bias) gives that lane.
+// A 2D texture's lanes share one lookup (textureQuad); other targets go lane by lane.
+template <class Tex, class V, class Fn>
+  requires std::is_invocable_v<Fn, const V&>
+void texture(const Tex& tex, const SamplerState& s, const QuadFragment<V>& q, Fn&& coord, vec4 out[4],
              float bias = 0.0f) {
-  const vec2 c[4] = {q.in(0).*coord, q.in(1).*coord, q.in(2).*coord, q.in(3).*coord};
-  textureQuad(tex, s, c, bias, out, q.lanes);
+  using C = std::decay_t<std::invoke_result_t<Fn, const V&>>;
+  const C c[4] = {coord(q.in(0)), coord(q.in(1)), coord(q.in(2)), coord(q.in(3))};
+  if constexpr (std::is_same_v<Tex, Texture2D> && std::is_same_v<C, vec2>) {
+    textureQuad(tex, s, c, bias, out, q.lanes);
+  } else {
+    q.forEachLane([&](int l) { out[l] = textureGrad(tex, s, c[l], c[1] - c[0], c[0] - c[2], bias); });
+  }
 }
-// The same with the coordinate any expression of the varyings, evaluated on every lane
-// (helpers included: lanes 0-2 give the derivatives).
-template <class V, class Fn>
-  requires std::is_invocable_r_v<vec2, Fn, const V&>
-void texture(const Texture2D& tex, const SamplerState& s, const QuadFragment<V>& q, Fn&& coord, vec4 out[4],
+// The same with the coordinate a varying: texture(tex, sampler, q, &Varyings::uv, out).
+template <class Tex, class V, class C>
+void texture(const Tex& tex, const SamplerState& s, const QuadFragment<V>& q, C V::*coord, vec4 out[4],
              float bias = 0.0f) {
-  const vec2 c[4] = {coord(q.in(0)), coord(q.in(1)), coord(q.in(2)), coord(q.in(3))};
-  textureQuad(tex, s, c, bias, out, q.lanes);
+  texture(tex, s, q, [coord](const V& v) { return v.*coord; }, out, bias);
 }
 // textureQueryLod in a fragment shader.
 template <class V>

@@ -42,6 +42,15 @@ vec4 texture(const Sampler<T>& s, const Fragment<V>& f, C&& coord, float bias = 
   if (!s.texture) return vec4(0, 0, 0, 1);
   return texture(*s.texture, s.state, f, std::forward<C>(coord), bias);
 }
+// The same in a shader's quad form (QuadFragment): out[k] for each running lane k.
+template <class T, class V, class C>
+void texture(const Sampler<T>& s, const QuadFragment<V>& q, C&& coord, vec4 out[4], float bias = 0.0f) {
+  if (!s.texture) {
+    q.forEachLane([&](int l) { out[l] = vec4(0, 0, 0, 1); });
+    return;
+  }
+  texture(*s.texture, s.state, q, std::forward<C>(coord), out, bias);
+}
 template <class T, class C>
 vec4 textureLod(const Sampler<T>& s, const C& coord, float lod) {
   if (!s.texture) return vec4(0, 0, 0, 1);
