@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "texel/geometry/parametric.hpp"
+#include "texel/pipeline/clear.hpp"
 #include "texel/pipeline/context.hpp"
 #include "texel/pipeline/draw.hpp"
 #include "texel/pipeline/framebuffer.hpp"
@@ -70,8 +71,7 @@ struct UnlitMesh {
   vec3 clearColor;
 
   void frame(Context& ctx, Framebuffer& fb) const {
-    fb.clearColor(vec4(clearColor, 1.0f));
-    fb.clearDepth(1.0f);
+    clear(ctx, fb, vec4(clearColor, 1.0f));
     VertexArray va;
     va.setAttrib<vec3>(shaders::kPosition, std::span<const vec3>(mesh.positions), 3);
     va.setAttrib<vec2>(shaders::kTexCoord, std::span<const vec2>(mesh.texcoords), 2);
@@ -137,7 +137,17 @@ int run(int argc, char** argv) {
   app.add_option("--warmup", o.warmup, "untimed frames first (default 1)")->check(CLI::Range(0, 100000));
   app.add_option("--sweep", o.sweep, "resolution, triangles, texture or all (default all)")
       ->check(CLI::IsMember({"resolution", "triangles", "texture", "all"}));
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {  // one line and status 2, as texel's own command line
+    std::string message = e.what();
+    for (char& c : message)
+      if (c == '\n') c = ' ';
+    std::fprintf(stderr, "texel_scaling: %s (see texel_scaling --help)\n", message.c_str());
+    return 2;
+  }
 
   Context ctx(o.threads);
   std::printf("sweep,scene,x,median_ms,mpix_per_s\n");

@@ -16,10 +16,21 @@ Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height)
   depth_.assign(size_t(width) * size_t(height), 1.0f);
 }
 
-void Framebuffer::clearColor(vec4 color) { std::fill(color_.begin(), color_.end(), packRGBA8(color)); }
+void Framebuffer::clearColor(vec4 color) { clearColorRows(color, 0, height_); }
 
-void Framebuffer::clearDepth(float depth) {
-  std::fill(depth_.begin(), depth_.end(), std::clamp(depth, 0.0f, 1.0f));
+void Framebuffer::clearDepth(float depth) { clearDepthRows(depth, 0, height_); }
+
+void Framebuffer::clearColorRows(vec4 color, int y0, int y1) {
+  y0 = std::clamp(y0, 0, height_);
+  y1 = std::clamp(y1, y0, height_);
+  std::fill(color_.begin() + ptrdiff_t(y0) * width_, color_.begin() + ptrdiff_t(y1) * width_, packRGBA8(color));
+}
+
+void Framebuffer::clearDepthRows(float depth, int y0, int y1) {
+  y0 = std::clamp(y0, 0, height_);
+  y1 = std::clamp(y1, y0, height_);
+  std::fill(depth_.begin() + ptrdiff_t(y0) * width_, depth_.begin() + ptrdiff_t(y1) * width_,
+            std::clamp(depth, 0.0f, 1.0f));
 }
 
 Image Framebuffer::toImage() const {

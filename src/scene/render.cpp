@@ -1,5 +1,6 @@
 #include "texel/scene/render.hpp"
 
+#include "texel/pipeline/clear.hpp"
 #include "texel/pipeline/draw.hpp"
 #include "texel/shading/basic.hpp"
 
@@ -29,8 +30,7 @@ void renderModel(Context& ctx, Framebuffer& fb, const Model& model, const Camera
                  const RenderSettings& settings, bool clear) {
   const Mesh& mesh = model.mesh;
   if (clear) {
-    fb.clearColor(vec4(settings.background, 1.0f));
-    fb.clearDepth(1.0f);
+    texel::clear(ctx, fb, vec4(settings.background, 1.0f));
   }
   VertexArray va;
   va.setAttrib<vec3>(shaders::kPosition, std::span<const vec3>(mesh.positions), 3);

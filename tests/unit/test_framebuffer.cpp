@@ -1,6 +1,7 @@
 // Framebuffer: storage in GL's row order (row 0 = bottom), toImage() flipping to a file's
 // order (PNG row 0 = GL row H-1), clears, the UNORM packing, and the size limits.
 #include "test_raster_helpers.hpp"
+#include "texel/pipeline/clear.hpp"
 
 namespace rt {
 namespace {
@@ -104,6 +105,44 @@ TEST(Framebuffer, RowAccessorsAreGlRows) {
   drawVerts(ctx, fb, DrawState{}, v, u);
   EXPECT_EQ(fb.color(0, 0), 0xffffffffu);
   EXPECT_EQ(fb.color(0, 2), 0xff000000u);
+}
+
+// The parallel clear (pipeline/clear.hpp) writes exactly what the serial clears write, every
+// pixel, for heights that are and are not a multiple of its bands, on 1 and 2 threads.
+TEST(Framebuffer, ParallelClearEqualsTheSerialClears) {
+  const vec4 color(0.2f, 0.4f, 0.6f, 1.0f);
+  for (int threads : {1, 2}) {
+    Context ctx(threads);
+    for (const auto& [w, h] : {std::pair{1, 1}, std::pair{37, 131}, std::pair{64, 128}, std::pair{5, 65}}) {
+      Framebuffer serial(w, h), parallel(w, h);
+      serial.clearColor(color);
+      serial.clearDepth(0.25f);
+      parallel.clearColor(vec4(1, 0, 0, 1));  // something else first: every pixel must be rewritten
+      parallel.clearDepth(0.75f);
+      clear(ctx, parallel, color, 0.25f);
+      size_t differ = 0;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+          differ += serial.color(x, y) != parallel.color(x, y) || serial.depth(x, y) != parallel.depth(x, y);
+      EXPECT_EQ(differ, 0u) << w << "x" << h << " on " << threads << " threads";
+      EXPECT_EQ(parallel.color(w - 1, h - 1), packRGBA8(color));
+      EXPECT_EQ(parallel.depth(0, 0), 0.25f);
+    }
+  }
+}
+
+TEST(Framebuffer, RowClearsTouchOnlyTheirRows) {
+  Framebuffer fb(4, 6);
+  fb.clearColorRows(vec4(1, 1, 1, 1), 2, 4);
+  fb.clearDepthRows(2.0f, 2, 4);  // clamped to [0, 1] as clearDepth clamps
+  for (int y = 0; y < 6; ++y) {
+    const bool inside = y >= 2 && y < 4;
+    EXPECT_EQ(fb.color(3, y), inside ? 0xffffffffu : 0xff000000u) << "row " << y;
+    EXPECT_EQ(fb.depth(3, y), 1.0f) << "row " << y;
+  }
+  fb.clearDepthRows(0.5f, -3, 100);  // out-of-range rows are cut to the buffer
+  EXPECT_EQ(fb.depth(0, 0), 0.5f);
+  EXPECT_EQ(fb.depth(0, 5), 0.5f);
 }
 
 }  // namespace

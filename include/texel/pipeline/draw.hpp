@@ -181,8 +181,8 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   // --- Primitive assembly, clipping and set-up, in parallel chunks of primitives. ---
   // Chunk c's set-up triangles go to parts[c] in the chunk's order, so the concatenation of
   // the parts is the submission order whatever the thread count. A triangle is named by
-  // (c << 16) | its index in parts[c]: a chunk of kPrimitiveChunk primitives gives at most 7
-  // triangles each (a triangle clipped to a nonagon), fewer than 2^16.
+  // (c << 16) | its index in parts[c]: a chunk of kPrimitiveChunk primitives gives fewer than
+  // 2^16 triangles (a clipped triangle, a polygon of at most kMax corners, gives kMax - 2).
   constexpr size_t kPrimitiveChunk = 2048;
   static_assert(kPrimitiveChunk * (clip::Polygon<C>::kMax - 2) < (size_t(1) << 16));
   const size_t verticesPerPrimitive = st.primitive == Primitive::Triangles ? 3 : st.primitive == Primitive::Lines ? 2 : 1;

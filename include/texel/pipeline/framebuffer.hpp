@@ -55,6 +55,9 @@ class Framebuffer {
   // glClearColor + glClear(GL_COLOR_BUFFER_BIT), glClearDepth + glClear(GL_DEPTH_BUFFER_BIT).
   void clearColor(vec4 color);
   void clearDepth(float depth = 1.0f);
+  // The same for the rows [y0, y1) only (pipeline/clear.hpp shares a clear out by rows).
+  void clearColorRows(vec4 color, int y0, int y1);
+  void clearDepthRows(float depth, int y0, int y1);
 
   uint32_t* colorRow(int y) { return color_.data() + size_t(y) * size_t(width_); }
   float* depthRow(int y) { return depth_.data() + size_t(y) * size_t(width_); }

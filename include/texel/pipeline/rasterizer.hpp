@@ -136,8 +136,9 @@ struct LanePlanes {
 // edge functions at the centre of its bottom-left pixel (lane 2).
 template <class Shader, int N>
 void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const DrawState& st,
-               const typename Shader::Uniforms& u, Framebuffer& fb, int qx, int qy, const int64_t e[3], const int64_t laneOffset[4][3], unsigned mask,
-               std::array<typename Shader::Varyings, 4>& quad, QuadScratch& scratch) {
+               const typename Shader::Uniforms& u, Framebuffer& fb, int qx, int qy, const int64_t e[3],
+               const int64_t laneOffset[4][3], unsigned mask, std::array<typename Shader::Varyings, 4>& quad,
+               QuadScratch& scratch) {
   using V = typename Shader::Varyings;
   static constexpr Qualifiers<V> kQualifiers = shaderQualifiers<Shader>();
   const bool perspective = st.perspective == PerspectiveHint::Nicest;
