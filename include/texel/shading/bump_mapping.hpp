@@ -138,6 +138,18 @@ inline TangentSpaceVaryings tangentSpaceVertex(const SceneUniforms& u, const Ver
   return {s.eyePos, s.eyeNormal, s.eyeTangent, s.uv};
 }
 
+// The frame both shaders below share: N from the interpolated normal (faced forward), the
+// shader's perturbed normal perturb(material, varyings, N), turned for back faces, then lit
+// and combined with the surface colour as PhongLit does.
+template <class Perturb>
+vec4 shadePerturbed(const SceneUniforms& u, Fragment<TangentSpaceVaryings>& f, Perturb&& perturb) {
+  const ShaderMaterial& m = *u.material;
+  const TangentSpaceVaryings& v = f.in();
+  vec3 Np = perturb(m, v, faceForward(v.normal, true));
+  if (!f.frontFacing) Np = -Np;
+  return shadeSurface(u, f, &TangentSpaceVaryings::uv, illuminate(u, m, v.eyePos, Np, normalize(-v.eyePos)));
+}
+
 // ShaderKind::Bump. Reads material.height (red channel, with material.height.sampler),
 // material.bumpStrength, and PhongLit's fields (lighting, baseColor, color, combine).
 struct BlinnBumpLit {
@@ -145,19 +157,13 @@ struct BlinnBumpLit {
   using Varyings = TangentSpaceVaryings;
   static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return tangentSpaceVertex(u, in, gl); }
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
-    const ShaderMaterial& m = *u.material;
-    const Varyings& v = f.in();
-    const vec3 N = faceForward(v.normal, true);
-    vec3 Np = N;
-    if (m.height) {
+    return shadePerturbed(u, f, [&](const ShaderMaterial& m, const Varyings& v, vec3 N) {
+      if (!m.height) return N;
       const HeightGradient g = heightGradient(*m.height.texture, m.height.sampler, m.bumpStrength, f, &Varyings::uv);
-      if (g.du != 0.0f || g.dv != 0.0f) {
-        const TangentFrame fr = tangentFrame(N, v.tangent);
-        Np = normalize(bumpNormal(fr, g, parameterLengths(u, f, &Varyings::eyePos, &Varyings::uv)));
-      }
-    }
-    if (!f.frontFacing) Np = -Np;
-    return shadeSurface(u, f, &Varyings::uv, illuminate(u, m, v.eyePos, Np, normalize(-v.eyePos)));
+      if (g.du == 0.0f && g.dv == 0.0f) return N;
+      const TangentFrame fr = tangentFrame(N, v.tangent);
+      return normalize(bumpNormal(fr, g, parameterLengths(u, f, &Varyings::eyePos, &Varyings::uv)));
+    });
   }
 };
 
@@ -168,23 +174,17 @@ struct NormalMapLit {
   using Varyings = TangentSpaceVaryings;
   static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return tangentSpaceVertex(u, in, gl); }
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
-    const ShaderMaterial& m = *u.material;
-    const Varyings& v = f.in();
-    const vec3 N = faceForward(v.normal, true);
-    vec3 Np = N;
-    if (m.normalMap) {
+    return shadePerturbed(u, f, [&](const ShaderMaterial& m, const Varyings& v, vec3 N) {
+      if (!m.normalMap) return N;
       vec3 nt = vec3(texture(*m.normalMap.texture, m.normalMap.sampler, f, &Varyings::uv)) * 2.0f - 1.0f;
       nt.x *= m.bumpStrength;
       nt.y *= m.bumpStrength;
       // n_t = +z is N itself (skipping a normalisation that could round it by an ulp).
-      if (nt.x != 0.0f || nt.y != 0.0f) {
-        const vec3 n = tangentToEye(tangentFrame(N, v.tangent), nt);
-        const float len = length(n);
-        if (len > 0.0f && std::isfinite(len)) Np = n / len;
-      }
-    }
-    if (!f.frontFacing) Np = -Np;
-    return shadeSurface(u, f, &Varyings::uv, illuminate(u, m, v.eyePos, Np, normalize(-v.eyePos)));
+      if (nt.x == 0.0f && nt.y == 0.0f) return N;
+      const vec3 n = tangentToEye(tangentFrame(N, v.tangent), nt);
+      const float len = length(n);
+      return len > 0.0f && std::isfinite(len) ? n / len : N;
+    });
   }
 };
 
