@@ -417,9 +417,49 @@ void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, const vec2 c[
   filter::bilinearQuadRgba8(t, a, b, lanes, out);
 }
 
+// The common case of sampleQuad2D, decided with a handful of compares: an RGBA8 texture whose
+// levels all have power-of-two sides, GL_REPEAT on both axes, GL_LINEAR_MIPMAP_LINEAR and
+// GL_LINEAR, no anisotropy. The very operations of the general path below (lambda as
+// log2Rho, chooseMip's clamps and eq. 8.13's split), without its per-quad questions. Returns
+// false, having written nothing, for any other texture or sampler.
+[[gnu::always_inline]] inline bool sampleQuadTrilinearPow2(const Texture& tex, const SamplerState& s, const vec2 c[4],
+                                                           float bias, unsigned lanes, vec4 out[4]) {
+  if (!(s.minFilter == MinFilter::LinearMipmapLinear && s.magFilter == MagFilter::Linear &&
+        s.wrapS == Wrap::Repeat && s.wrapT == Wrap::Repeat && !(s.maxAnisotropy > 1.0f) && tex.pow2Levels() &&
+        tex.mipmapComplete() && !tex.isFloat() && !tex.isSrgb()))
+    return false;
+  const int base = tex.baseLevel(), last = tex.lastLevel();
+  const TextureLevel& b = tex.levelInUse(base);
+  const vec2 size(float(b.width), float(b.height));
+  const vec2 dx = (c[1] - c[0]) * size, dy = (c[0] - c[2]) * size;
+  float lambda = log2Rho(s, std::max(dot(dx, dx), dot(dy, dy))) + s.lodBias + bias;
+  if (std::isnan(lambda)) lambda = 0.0f;  // chooseMip
+  lambda = std::clamp(lambda, s.minLod, s.maxLod);
+  int level = base;  // lambda <= 0: the magnification filter, GL_LINEAR on the base level
+  if (lambda > 0.0f) {
+    if (lambda >= float(last - base)) {
+      level = last;
+    } else {
+      level = base + int(std::floor(lambda));
+      const float f = lambda - std::floor(lambda);
+      if (f != 0.0f) {  // eq. 8.13: both levels' footprints in one kernel
+        const TextureLevel& lower = tex.levelInUse(level);
+        const TextureLevel& upper = tex.levelInUse(level + 1);
+        if (filter::trilinearQuadRepeatPow2({lower.texels.data(), lower.width, lower.height},
+                                            {upper.texels.data(), upper.width, upper.height}, f, c, lanes, out))
+          return true;
+        return false;  // a coordinate beyond the kernel's range: the general path
+      }
+    }
+  }
+  filterQuadRgba8(tex.levelInUse(level), s, c, lanes, true, out);
+  return true;
+}
+
 // The lanes of a quad: the isotropic lookups share lambda and the levels.
 void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], float bias, unsigned lanes,
                   vec4 out[4]) {
+  if (sampleQuadTrilinearPow2(tex, s, c, bias, lanes, out)) return;
   const vec2 dPdx = c[1] - c[0], dPdy = c[0] - c[2];
   if (!complete(tex, s)) {
     for (int k = 0; k < 4; ++k) out[k] = kIncomplete;

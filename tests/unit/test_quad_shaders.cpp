@@ -157,6 +157,29 @@ TEST(QuadShaders, FlatMatchesItsPerLaneForm) { expectQuadFormMatches<shaders::Fl
 TEST(QuadShaders, GouraudMatchesItsPerLaneForm) { expectQuadFormMatches<shaders::Gouraud>("gouraud"); }
 TEST(QuadShaders, PhongMatchesItsPerLaneForm) { expectQuadFormMatches<shaders::Phong>("phong"); }
 
+// The lit shaders' quad forms turn the normal for back faces (gl_FrontFacing false) and for
+// the far side of a face as their per-lane forms do: only the back faces drawn, and the light
+// from behind the sphere as well as in front of it.
+template <class S>
+void expectBackFacesMatch(const char* name) {
+  const SphereDraw scene;
+  const Texture2D tex = noiseTexture(64, 32, 5);
+  shaders::MaterialUniforms u;
+  u.modelView = scene.view;
+  u.projection = scene.projection;
+  u.normalMatrix = mat3(scene.view);
+  u.texture = &tex;
+  for (const vec3 light : {vec3(-0.35f, 0.55f, 1.0f), vec3(0.2f, -0.4f, -1.0f)}) {
+    u.light.direction = normalize(light);
+    EXPECT_EQ(differing(scene.draw<S>(u, CullFace::Front), scene.draw<PerLane<S>>(u, CullFace::Front)), 0u)
+        << name << ", back faces, light " << light.x << ", " << light.y << ", " << light.z;
+    EXPECT_EQ(differing(scene.draw<S>(u, CullFace::Back), scene.draw<PerLane<S>>(u, CullFace::Back)), 0u)
+        << name << ", front faces, light " << light.x << ", " << light.y << ", " << light.z;
+  }
+}
+TEST(QuadShaders, FlatMatchesOnBackFaces) { expectBackFacesMatch<shaders::Flat>("flat"); }
+TEST(QuadShaders, PhongMatchesOnBackFaces) { expectBackFacesMatch<shaders::Phong>("phong"); }
+
 TEST(QuadShaders, BlinnBumpMatchesItsPerLaneForm) {
   const SphereDraw scene;
   // Attributes as the bench scene binds them: 0 position, 1 normal, 2 tangent, 3 uv.

@@ -120,5 +120,61 @@ TEST(SimdPaths, QuadLookupsEqualEachLanesTextureGrad) {
   }
 }
 
+// The quad lookups' common case (RGBA8, power-of-two levels, GL_REPEAT, trilinear) decided
+// up front must still honour the level range and the LOD clamps and bias: each lane equals
+// its textureGrad with a base and a max level, GL_TEXTURE_MIN/MAX_LOD, a bias and either log2.
+TEST(SimdPaths, QuadLookupsHonourLevelRangeAndLodClamps) {
+  LevelGuard guard;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> coord(-2.0f, 3.0f), spread(-0.3f, 0.3f), bias(-2.0f, 2.0f);
+  Texture2D tex = randomTexture(rng, 64, 32, InternalFormat::RGBA8);
+  struct Limits {
+    int base, max;
+    float minLod, maxLod;
+    LodLog2 log2;
+  };
+  const Limits limits[] = {{0, 1000, -1000.0f, 1000.0f, LodLog2::Llvmpipe}, {1, 4, -1000.0f, 1000.0f, LodLog2::Llvmpipe},
+                           {2, 3, 0.5f, 2.25f, LodLog2::Exact}, {0, 1000, 1.5f, 1.5f, LodLog2::Llvmpipe},
+                           {6, 1000, -1000.0f, 1000.0f, LodLog2::Exact}};
+  for (simd::Level level : {simd::Level::Scalar, simd::Level::AVX2, simd::Level::AVX512}) {
+    if (int(level) > int(simd::supported())) continue;
+    simd::setLevel(level);
+    for (const Limits& l : limits) {
+      tex.setBaseLevel(l.base);
+      tex.setMaxLevel(l.max);
+      ASSERT_TRUE(tex.pow2Levels());
+      SamplerState s;  // GL_REPEAT, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR
+      s.minLod = l.minLod;
+      s.maxLod = l.maxLod;
+      s.lodLog2 = l.log2;
+      for (int trial = 0; trial < 200; ++trial) {
+        const vec2 at(coord(rng), coord(rng)), dx(spread(rng), spread(rng)), dy(spread(rng), spread(rng));
+        const vec2 c[4] = {at, at + dx, at - dy, at + dx - dy};
+        const float b = trial % 4 == 0 ? 0.0f : bias(rng);
+        vec4 out[4];
+        textureQuad(tex, s, c, b, out);
+        for (int k = 0; k < 4; ++k)
+          ASSERT_TRUE(sameBits(out[k], textureGrad(tex, s, c[k], c[1] - c[0], c[0] - c[2], b)))
+              << simd::name(level) << " base " << l.base << " max " << l.max << " lane " << k << " trial " << trial;
+      }
+    }
+  }
+}
+
+// pow2Levels: every level sampling may use has power-of-two sides.
+TEST(SimdPaths, Pow2LevelsFollowsTheLevelsInUse) {
+  std::mt19937 rng(3);
+  Texture2D pow2 = randomTexture(rng, 64, 16, InternalFormat::RGBA8);
+  EXPECT_TRUE(pow2.pow2Levels());
+  Texture2D npot = randomTexture(rng, 48, 16, InternalFormat::RGBA8);  // 48, 24, 12, 6, 3, 1
+  EXPECT_FALSE(npot.pow2Levels());
+  npot.setBaseLevel(5);  // only the 1x1 level is left
+  EXPECT_TRUE(npot.pow2Levels());
+  npot.setBaseLevel(4);  // 3x1
+  EXPECT_FALSE(npot.pow2Levels());
+  Texture2D empty;
+  EXPECT_FALSE(empty.pow2Levels());
+}
+
 }  // namespace
 }  // namespace texel

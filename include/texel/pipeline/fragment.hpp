@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "texel/math.hpp"
+#include "texel/pipeline/lane_vec.hpp"
 
 namespace texel {
 
@@ -123,6 +124,9 @@ struct QuadFragment {
   bool isPoint = false;
   float pointX = 0, pointY = 0, pointSize = 0;  // the point's window centre and size (points)
   unsigned discarded = 0;      // bit k: lane k called discard
+  // Float k of Varyings in all four lanes, as the rasterizer interpolated them (the same
+  // values as in(l)), for arithmetic on whole quads (lane_vec.hpp).
+  const Lanes4* varyingLanes = nullptr;
 
   // gl_FragCoord of a lane: the pixel centre, depth, 1/w (lanes in Fragment's order).
   vec4 fragCoord(int lane) const {
@@ -145,6 +149,20 @@ struct QuadFragment {
   T dFdx(T V::*member) const { return (*quad)[1].*member - (*quad)[0].*member; }
   template <class T>
   T dFdy(T V::*member) const { return (*quad)[0].*member - (*quad)[2].*member; }
+
+  // A float or vec3 varying of all four lanes at once: q.inQuad(&Varyings::normal).
+  Lanes4 inQuad(float V::*member) const { return varyingLanes[floatIndex(member)]; }
+  Vec3x4 inQuad(vec3 V::*member) const {
+    const Lanes4* p = varyingLanes + floatIndex(member);
+    return {p[0], p[1], p[2]};
+  }
+
+ private:
+  template <class T>
+  size_t floatIndex(T V::*member) const {
+    const V& v = (*quad)[0];
+    return size_t(reinterpret_cast<const char*>(&(v.*member)) - reinterpret_cast<const char*>(&v)) / sizeof(float);
+  }
 };
 
 // What a vertex shader writes besides its varyings: gl_Position and gl_PointSize.

@@ -38,6 +38,20 @@ inline uint32_t packRGBA8(vec4 c) {
          uint32_t(toUnorm8(c.a)) << 24;
 #endif
 }
+// packRGBA8 of four colours at once (a quad's lanes): the same clamp, product and rounding.
+inline void packRGBA8(const vec4 c[4], uint32_t out[4]) {
+#if defined(__SSE2__)
+  __m128i i[4];
+  for (int l = 0; l < 4; ++l) {
+    const __m128 v = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(&c[l].r), _mm_setzero_ps()), _mm_set1_ps(1.0f));
+    i[l] = _mm_cvtps_epi32(_mm_mul_ps(v, _mm_set1_ps(255.0f)));
+  }
+  const __m128i bytes = _mm_packus_epi16(_mm_packs_epi32(i[0], i[1]), _mm_packs_epi32(i[2], i[3]));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), bytes);
+#else
+  for (int l = 0; l < 4; ++l) out[l] = packRGBA8(c[l]);
+#endif
+}
 inline vec4 unpackRGBA8(uint32_t p) {
   return vec4(float(p & 0xff), float((p >> 8) & 0xff), float((p >> 16) & 0xff), float(p >> 24)) *
          (1.0f / 255.0f);

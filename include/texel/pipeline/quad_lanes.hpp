@@ -7,6 +7,7 @@
 // value is bit for bit what one-lane code computes.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #if defined(__SSE2__)
@@ -32,6 +33,13 @@ struct Lanes4 {
   friend Lanes4 operator-(Lanes4 a, Lanes4 b) { return {_mm_sub_ps(a.v, b.v)}; }
   friend Lanes4 operator*(Lanes4 a, Lanes4 b) { return {_mm_mul_ps(a.v, b.v)}; }
   friend Lanes4 operator/(Lanes4 a, Lanes4 b) { return {_mm_div_ps(a.v, b.v)}; }
+  friend Lanes4 operator-(Lanes4 a) { return {_mm_xor_ps(a.v, _mm_set1_ps(-0.0f))}; }  // the sign bit, as -x
+  friend Lanes4 sqrt(Lanes4 a) { return {_mm_sqrt_ps(a.v)}; }  // correctly rounded, as sqrtf
+  float operator[](int lane) const {
+    float f[4];
+    store(f);
+    return f[lane];
+  }
 };
 
 // Four values of each of four lanes, v[j] holding value j of every lane: stores lane l's four
@@ -87,6 +95,9 @@ struct Lanes4 {
   friend Lanes4 operator-(Lanes4 a, Lanes4 b) { return zip(a, b, [](float x, float y) { return x - y; }); }
   friend Lanes4 operator*(Lanes4 a, Lanes4 b) { return zip(a, b, [](float x, float y) { return x * y; }); }
   friend Lanes4 operator/(Lanes4 a, Lanes4 b) { return zip(a, b, [](float x, float y) { return x / y; }); }
+  friend Lanes4 operator-(Lanes4 a) { return {{-a.v[0], -a.v[1], -a.v[2], -a.v[3]}}; }
+  friend Lanes4 sqrt(Lanes4 a) { return {{std::sqrt(a.v[0]), std::sqrt(a.v[1]), std::sqrt(a.v[2]), std::sqrt(a.v[3])}}; }
+  float operator[](int lane) const { return v[lane]; }
 };
 
 inline void storeTransposed(const Lanes4 v[4], float out[4][4]) {
@@ -126,5 +137,10 @@ inline Lanes4 clamp01(Lanes4 x) {
 }
 
 #endif
+
+// std::max(a, b) and std::min(a, b) lane by lane: (a < b) ? b : a and (b < a) ? b : a, NaN
+// included (maxps/minps treat a NaN differently).
+inline Lanes4 maxOf(Lanes4 a, Lanes4 b) { return select(a < b, b, a); }
+inline Lanes4 minOf(Lanes4 a, Lanes4 b) { return select(b < a, b, a); }
 
 }  // namespace texel::raster

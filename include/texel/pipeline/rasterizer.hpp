@@ -132,6 +132,19 @@ struct LanePlanes {
   LanePlanes() = default;
 };
 
+// Stores the values of the lanes in `lanes` of a quad to the buffer rows[0] (lanes 0, 1: the
+// top row) and rows[1] (lanes 2, 3).
+template <class T>
+void writeLanes(T* const rows[2], const T v[4], unsigned lanes) {
+  if (lanes == 0xfu) {
+    std::memcpy(rows[0], v, 2 * sizeof(T));
+    std::memcpy(rows[1], v + 2, 2 * sizeof(T));
+    return;
+  }
+  for (int l = 0; l < 4; ++l)
+    if (lanes & (1u << l)) rows[l >> 1][l & 1] = v[l];
+}
+
 // Interpolates, tests and shades one quad whose lanes in `mask` are covered; e holds the
 // edge functions at the centre of its bottom-left pixel (lane 2).
 template <class Shader, int N>
@@ -162,6 +175,7 @@ void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const D
   float z[4], oneOverW[4];
   zLanes.store(z);
   sum.store(oneOverW);
+  [[maybe_unused]] Lanes4 varyingLanes[N > 0 ? N : 1];  // the varyings across the lanes, for the quad form
   if constexpr (N > 0) {
     // Varying k of lane l is float k of quad[l] (Varyings is a struct of floats): four
     // varyings at a time are transposed from across the lanes into each lane's struct.
@@ -175,14 +189,16 @@ void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const D
                                   reinterpret_cast<unsigned char*>(&quad[2]), reinterpret_cast<unsigned char*>(&quad[3])};
     int k = 0;
     for (; k + 4 <= N; k += 4) {
-      const Lanes4 v[4] = {varying(k), varying(k + 1), varying(k + 2), varying(k + 3)};
+      Lanes4* v = varyingLanes + k;
+      for (int j = 0; j < 4; ++j) v[j] = varying(k + j);
       float values[4][4];  // [lane][j]: varying k + j
       storeTransposed(v, values);
       for (int l = 0; l < 4; ++l) std::memcpy(lanesOut[l] + sizeof(float) * size_t(k), values[l], sizeof values[l]);
     }
     for (; k < N; ++k) {
       float lanes[4];
-      varying(k).store(lanes);
+      varyingLanes[k] = varying(k);
+      varyingLanes[k].store(lanes);
       for (int l = 0; l < 4; ++l) std::memcpy(lanesOut[l] + sizeof(float) * size_t(k), &lanes[l], sizeof(float));
     }
   }
@@ -207,14 +223,8 @@ void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const D
     live &= depthPasses(st.depth.func, zLanes, Lanes4::load(stored));
   }
   if (!live) return;
-  // The fragment's per-fragment operations: depth write, blend, colour write.
-  const bool depthWrite = st.depth.test && st.depth.write;
-  auto write = [&](int l, vec4 c) {
-    if (depthWrite) depth[l >> 1][l & 1] = z[l];
-    if (!st.colorWrite) return;
-    uint32_t& pixel = pixels[l >> 1][l & 1];
-    pixel = packRGBA8(st.blend.enabled ? blend(st.blend, c, unpackRGBA8(pixel)) : c);
-  };
+  vec4 colors[4] = {};  // lanes that do not run stay 0 (packRGBA8 converts all four)
+  unsigned discarded = 0;
   if constexpr (HasQuadForm<Shader>) {  // the shader's quad form: all running lanes in one call
     QuadFragment<V> q;
     q.quad = &quad;
@@ -228,11 +238,9 @@ void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const D
     q.pointX = t.pointX;
     q.pointY = t.pointY;
     q.pointSize = t.pointSize;
-    vec4 colors[4];
+    q.varyingLanes = varyingLanes;
     Shader::fragmentQuad(u, q, colors);
-    for (int l = 0; l < 4; ++l)
-      if ((live & ~q.discarded) & (1u << l)) write(l, colors[l]);
-    return;
+    discarded = q.discarded;
   } else {
     scratch.used = 0;
     scratch.lanes = live;
@@ -245,10 +253,24 @@ void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const D
       f.fragCoord = vec4(float(qx + kLaneDX[l]) + 0.5f, float(qy + kLaneDY[l]) + 0.5f, z[l], oneOverW[l]);
       f.frontFacing = t.frontFacing;
       if (t.isPoint) f.pointCoord = pointCoordOf(f.fragCoord, t.pointX, t.pointY, t.pointSize);
-      const vec4 color = Shader::fragment(u, f);
-      if (!f.discarded) write(l, color);
+      colors[l] = Shader::fragment(u, f);
+      if (f.discarded) discarded |= 1u << l;
     }
   }
+  // The per-fragment operations of the lanes that ran and kept their fragment: depth write,
+  // blend, colour write.
+  const unsigned written = live & ~discarded;
+  if (!written) return;
+  if (st.depth.test && st.depth.write) writeLanes(depth, z, written);
+  if (!st.colorWrite) return;
+  uint32_t packed[4];
+  if (st.blend.enabled) {
+    for (int l = 0; l < 4; ++l)
+      if (written & (1u << l)) packed[l] = packRGBA8(blend(st.blend, colors[l], unpackRGBA8(pixels[l >> 1][l & 1])));
+  } else {
+    packRGBA8(colors, packed);
+  }
+  writeLanes(pixels, packed, written);
 }
 
 // Walks the triangle over the tile in kBlock x kBlock blocks: a block that no pixel centre of

@@ -40,6 +40,13 @@ void baseColor(const MaterialUniforms& u, const QuadFragment<V>& q, vec2 V::*uv,
   }
 }
 
+// The lit colour of each running lane of a quad, as the shaders' lit() makes it:
+// vec4(vec3(c) * diffuse + specular, c.a).
+template <class V>
+void applyPhong(const PhongTerms4& t, const QuadFragment<V>& q, vec4 color[4]) {
+  q.forEachLane([&](int l) { color[l] = vec4(vec3(color[l]) * t.diffuse[l] + t.specular[l], color[l].a); });
+}
+
 struct Unlit {
   using Uniforms = MaterialUniforms;
   struct Varyings {
@@ -82,9 +89,12 @@ struct Flat {
     return lit(u, N, f.in().eyePos, baseColor(u, f, &Varyings::uv));
   }
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
-    const vec3 N = faceNormal(q.dFdx(&Varyings::eyePos), q.dFdy(&Varyings::eyePos));
+    const vec3 n = faceNormal(q.dFdx(&Varyings::eyePos), q.dFdy(&Varyings::eyePos));
     baseColor(u, q, &Varyings::uv, color);
-    q.forEachLane([&](int l) { color[l] = lit(u, N, q.in(l).eyePos, color[l]); });
+    // lit() on the four lanes at once: the face normal turned towards each lane's viewer.
+    const Vec3x4 p = q.inQuad(&Varyings::eyePos), N = Vec3x4::splat(n);
+    const Vec3x4 facing = select(dot(N, p) > Lanes4::splat(0.0f), -N, N);
+    applyPhong(phong(u.light, facing, normalize(-p), q.lanes), q, color);
   }
 };
 
@@ -134,7 +144,12 @@ struct Phong {
   }
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
     baseColor(u, q, &Varyings::uv, color);
-    q.forEachLane([&](int l) { color[l] = lit(u, q.in(l), q.frontFacing, color[l]); });
+    // lit() on the four lanes at once.
+    const Vec3x4 n = q.inQuad(&Varyings::normal);
+    const Lanes4 len = length(n);
+    Vec3x4 N = select(len > Lanes4::splat(0.0f), n / len, Vec3x4::splat(vec3(0, 0, 1)));
+    if (!q.frontFacing) N = -N;
+    applyPhong(phong(u.light, N, normalize(-q.inQuad(&Varyings::eyePos)), q.lanes), q, color);
   }
 };
 

@@ -4,6 +4,9 @@
 // Blinn-Phong lighting from a point light.
 #pragma once
 
+#include <array>
+#include <cmath>
+
 #include "texel/pipeline/fragment.hpp"
 #include "texel/pipeline/vertex_array.hpp"
 #include "texel/texture/sample.hpp"
@@ -39,11 +42,26 @@ struct BlinnBump {
   }
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
     const float D = u.texelStep;
-    vec4 h0[4], hu[4], hv[4];
+    vec4 h0[4] = {}, hu[4] = {}, hv[4] = {};
     texture(*u.height, u.sampler, q, &Varyings::uv, h0);
     texture(*u.height, u.sampler, q, [&](const Varyings& w) { return w.uv + vec2(D, 0); }, hu);
     texture(*u.height, u.sampler, q, [&](const Varyings& w) { return w.uv + vec2(0, D); }, hv);
-    q.forEachLane([&](int l) { color[l] = lit(u, q.in(l), h0[l].r, hu[l].r, hv[l].r); });
+    // lit() on the four lanes at once: the same operations in the same order (lane_vec.hpp).
+    auto red = [](const vec4 h[4]) { return Lanes4::load(std::array<float, 4>{h[0].r, h[1].r, h[2].r, h[3].r}.data()); };
+    const Lanes4 r0 = red(h0), du = red(hu) - r0, dv = red(hv) - r0, zero = Lanes4::splat(0.0f);
+    const Vec3x4 N = normalize(q.inQuad(&Varyings::normalW)), t = q.inQuad(&Varyings::tangentW);
+    const Vec3x4 T = normalize(t - N * dot(N, t));
+    const Vec3x4 Np = normalize(N - (T * du + cross(T, N) * dv) * Lanes4::splat(u.strength));
+    const Vec3x4 P = q.inQuad(&Varyings::posW);
+    const Vec3x4 L = normalize(Vec3x4::splat(u.light) - P), V = normalize(Vec3x4::splat(u.eye) - P);
+    const Lanes4 diff = raster::maxOf(dot(Np, L), zero), nh = raster::maxOf(dot(Np, normalize(L + V)), zero);
+    float spec[4] = {0, 0, 0, 0};
+    q.forEachLane([&](int l) { spec[l] = std::pow(nh[l], u.shininess); });
+    const Lanes4 s = Lanes4::load(spec) * Lanes4::splat(u.specular), one = Lanes4::splat(1.0f);
+    const Vec3x4 c = Vec3x4::splat(u.baseColor) * (Lanes4::splat(u.ambient) + Lanes4::splat(u.diffuse) * diff) +
+                     Vec3x4{s, s, s};
+    const Vec3x4 clamped{raster::minOf(c.x, one), raster::minOf(c.y, one), raster::minOf(c.z, one)};
+    q.forEachLane([&](int l) { color[l] = vec4(clamped.lane(l), 1.0f); });
   }
   // The perturbed normal from the heights at uv, uv + (D, 0) and uv + (0, D), then the light.
   static vec4 lit(const Uniforms& u, const Varyings& v, float h0, float hu, float hv) {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "texel/math.hpp"
+#include "texel/pipeline/lane_vec.hpp"
 
 namespace texel {
 
@@ -29,6 +30,27 @@ inline PhongTerms phong(const PhongLight& light, vec3 N, vec3 V) {
     s = light.specular * std::pow(std::max(dot(R, V), 0.0f), light.shininess);
   }
   return {d, s};
+}
+
+// phong() on the four lanes of a quad at once (lane_vec.hpp: each lane gets exactly the
+// scalar result); the specular power is taken per lane, for the lanes in `lanes` that face
+// the light.
+struct PhongTerms4 {
+  float diffuse[4], specular[4];  // lane l's PhongTerms
+};
+inline PhongTerms4 phong(const PhongLight& light, const Vec3x4& N, const Vec3x4& V, unsigned lanes) {
+  const Vec3x4 L = Vec3x4::splat(light.direction);
+  const Lanes4 zero = Lanes4::splat(0.0f);
+  const Lanes4 nl = dot(N, L);
+  PhongTerms4 t{{}, {0, 0, 0, 0}};
+  (Lanes4::splat(light.ambient) + Lanes4::splat(light.diffuse) * raster::maxOf(nl, zero)).store(t.diffuse);
+  const unsigned facing = (nl > zero).bits() & lanes;
+  if (facing) {
+    const Lanes4 rv = raster::maxOf(dot(reflect(-L, N), V), zero);
+    for (int l = 0; l < 4; ++l)
+      if (facing & (1u << l)) t.specular[l] = light.specular * std::pow(rv[l], light.shininess);
+  }
+  return t;
 }
 
 }  // namespace texel
