@@ -1,11 +1,13 @@
 #include "texel/texture/sample.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <type_traits>
 
 #include "filter_rgba8.hpp"
+#include "texel/pipeline/quad_lanes.hpp"
 #include "texel/texture/cube.hpp"
 #include "texel/texture/wrap.hpp"
 
@@ -557,6 +559,128 @@ vec4 sampleCube(const TextureCube& tex, const SamplerState& s, vec3 r, float lam
   });
 }
 
+// cube::project and cubeLambda of four directions at once, with the quad's derivatives: the
+// face of each lane, its face coordinates and lambda, bit for bit what the one-lane functions
+// compute (the signs of table 8.19 are multiplications by +-1, as there).
+struct CubeQuadFaces {
+  int face[4];
+  float s[4], t[4], lambda[4];
+};
+CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const SamplerState& state, const vec3 r[4], vec3 dx, vec3 dy) {
+  using raster::Lanes4;
+  using raster::Mask4;
+  using raster::select;
+  const Lanes4 rx = Lanes4::load(std::array<float, 4>{r[0].x, r[1].x, r[2].x, r[3].x}.data());
+  const Lanes4 ry = Lanes4::load(std::array<float, 4>{r[0].y, r[1].y, r[2].y, r[3].y}.data());
+  const Lanes4 rz = Lanes4::load(std::array<float, 4>{r[0].z, r[1].z, r[2].z, r[3].z}.data());
+  const Lanes4 zero = Lanes4::splat(0.0f), one = Lanes4::splat(1.0f), minusOne = Lanes4::splat(-1.0f);
+  const Lanes4 ax = abs(rx), ay = abs(ry), az = abs(rz);
+  // selectFace: z major, else y, else x; the face's sign from that component (>= 0: positive).
+  const Mask4 zMajor = (az >= ax) & (az >= ay);
+  const Mask4 yMajor = (ay >= ax) & !zMajor;  // y unless z
+  const Mask4 xPos = rx >= zero, yPos = ry >= zero, zPos = rz >= zero;
+  auto sign = [&](Mask4 m) { return select(m, one, minusOne); };  // +1 where m holds
+  // The major axis' component and its sign, then sc and tc (table 8.19) as sign * component.
+  const Lanes4 maSign = select(zMajor, sign(zPos), select(yMajor, sign(yPos), sign(xPos)));
+  // sc: +-X: -+rz; +-Y: +rx; +-Z: +-rx.  tc: +-X: -ry; +-Y: +-rz; +-Z: -ry.
+  const Lanes4 scSign = select(zMajor, sign(zPos), select(yMajor, one, -sign(xPos)));
+  const Lanes4 tcSign = select(zMajor, minusOne, select(yMajor, sign(yPos), minusOne));
+  auto pick = [&](Lanes4 x, Lanes4 y, Lanes4 z, int which) {  // which: 0 ma, 1 sc, 2 tc
+    // ma is z, y or x; sc is x for y and z majors, z for x major; tc is y, except z for y major.
+    if (which == 0) return select(zMajor, z, select(yMajor, y, x));
+    if (which == 1) return select(zMajor | yMajor, x, z);
+    return select(yMajor, z, y);
+  };
+  const Lanes4 ma = abs(pick(rx, ry, rz, 0));
+  const Lanes4 sc = scSign * pick(rx, ry, rz, 1), tc = tcSign * pick(rx, ry, rz, 2);
+  // project: s = (sc / |ma| + 1) / 2 with 1 / |ma| (0 where |ma| is 0).
+  const Mask4 positive = ma > zero;
+  const Lanes4 inv = select(positive, one / ma, zero), half = Lanes4::splat(0.5f);
+  CubeQuadFaces f;
+  (half * (sc * inv + one)).store(f.s);
+  (half * (tc * inv + one)).store(f.t);
+  // cubeLambda: ds = (dsc |ma| - sc d|ma|) / (2 ma^2), likewise dt, scaled by the base size.
+  const Lanes4 denominator = Lanes4::splat(2.0f) * ma * ma, n = Lanes4::splat(float(tex.size(tex.baseLevel())));
+  auto squaredLength = [&](vec3 d) {
+    const Lanes4 x = Lanes4::splat(d.x), y = Lanes4::splat(d.y), z = Lanes4::splat(d.z);
+    const Lanes4 dma = maSign * pick(x, y, z, 0), dsc = scSign * pick(x, y, z, 1), dtc = tcSign * pick(x, y, z, 2);
+    const Lanes4 u = (dsc * ma - sc * dma) / denominator * n, v = (dtc * ma - tc * dma) / denominator * n;
+    return u * u + v * v;
+  };
+  float rho2[4];
+  raster::maxOf(squaredLength(dx), squaredLength(dy)).store(rho2);
+  const unsigned facesPositive = positive.bits(), zBits = zMajor.bits(), yBits = yMajor.bits();
+  const unsigned xp = xPos.bits(), yp = yPos.bits(), zp = zPos.bits();
+  for (int k = 0; k < 4; ++k) {
+    const unsigned bit = 1u << k;
+    f.face[k] = zBits & bit ? (zp & bit ? 4 : 5) : yBits & bit ? (yp & bit ? 2 : 3) : (xp & bit ? 0 : 1);
+    f.lambda[k] = facesPositive & bit ? log2Rho(state, rho2[k]) : 0.0f;
+  }
+  return f;
+}
+
+// The lanes of a quad on an RGBA8 cube map, each exactly textureGrad(tex, s, r[k], r[1] - r[0],
+// r[0] - r[2], bias): every lane keeps its own lambda (the quotient rule at its direction) and
+// face, but the footprints that lie inside their face — nearly all of them — are filtered four
+// at a time, and what the lanes share (completeness, the decoder, the sampler) is settled once.
+void sampleQuadCube(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, unsigned lanes,
+                    vec4 out[4]) {
+  const vec3 dx = r[1] - r[0], dy = r[0] - r[2];
+  if (tex.isFloat() || tex.isSrgb() || !s.cubeMapSeamless || !complete(tex, s)) {
+    for (int k = 0; k < 4; ++k)
+      if (lanes & (1u << k)) out[k] = textureGrad(tex, s, r[k], dx, dy, bias);
+    return;
+  }
+  SamplerState ewaAsTrilinear;  // textureGrad's isotropic stand-in for EWA
+  const SamplerState* iso = &s;
+  if (s.minFilter == MinFilter::EWA) {
+    ewaAsTrilinear = s;
+    ewaAsTrilinear.minFilter = MinFilter::LinearMipmapLinear;
+    iso = &ewaAsTrilinear;
+  }
+  // Up to two footprints per lane (its level and the one blended in): slot 0 and slot 1.
+  uint32_t texels[2][16];
+  float a[2][4], b[2][4];
+  unsigned inside[2] = {0, 0};
+  vec4 level[2][4];
+  MipChoice m[4];
+  const CubeQuadFaces faces = cubeQuadFaces(tex, s, r, dx, dy);
+  for (int k = 0; k < 4; ++k) {
+    if (!(lanes & (1u << k))) continue;
+    m[k] = chooseMip(tex, *iso, faces.lambda[k] + s.lodBias + bias);
+    const cube::FaceCoord fc{faces.face[k], faces.s[k], faces.t[k]};
+    for (int slot = 0; slot < 2; ++slot) {
+      const int lv = slot == 0 ? m[k].level : m[k].next;
+      if (lv < 0) break;
+      const TextureLevel& l = tex.levelInUse(lv);
+      const int n = l.width;
+      if (m[k].linear) {  // filterCubeLevel's interior case, kept for the kernel
+        const float x = fc.s * float(n) - 0.5f, y = fc.t * float(n) - 0.5f;
+        const int i0 = floorToInt(x), j0 = floorToInt(y);
+        if (i0 >= 0 && j0 >= 0 && i0 + 1 < n && j0 + 1 < n) {
+          const uint32_t* row0 = l.texels.data() + l.index(i0, j0, fc.face);
+          uint32_t* t = texels[slot] + 4 * k;
+          t[0] = row0[0];
+          t[1] = row0[1];
+          t[2] = row0[n];
+          t[3] = row0[n + 1];
+          a[slot][k] = fracOf(x, i0);
+          b[slot][k] = fracOf(y, j0);
+          inside[slot] |= 1u << k;
+          continue;
+        }
+      }
+      level[slot][k] = filterCubeLevel(l, *iso, Unorm8{}, fc, m[k].linear);  // a seam, a corner, or GL_NEAREST
+    }
+  }
+  for (int slot = 0; slot < 2; ++slot)
+    if (inside[slot]) filter::bilinearQuadRgba8(texels[slot], a[slot], b[slot], inside[slot], level[slot]);
+  for (int k = 0; k < 4; ++k) {  // sampleChosen's blend
+    if (!(lanes & (1u << k))) continue;
+    out[k] = m[k].next < 0 ? level[0][k] : (1.0f - m[k].weight) * level[0][k] + m[k].weight * level[1][k];
+  }
+}
+
 template <class T>
 vec4 fetch(const T& tex, ivec3 c, int level) {
   const int lv = tex.baseLevel() + level;
@@ -597,6 +721,10 @@ vec4 textureGrad(const Texture2D& tex, const SamplerState& s, vec2 c, vec2 dx, v
 void textureQuad(const Texture2D& tex, const SamplerState& s, const vec2 c[4], float bias, vec4 out[4],
                  unsigned lanes) {
   sampleQuad2D(tex, s, c, bias, lanes & 0xfu, out);
+}
+void textureQuad(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, vec4 out[4],
+                 unsigned lanes) {
+  sampleQuadCube(tex, s, r, bias, lanes & 0xfu, out);
 }
 vec4 textureGrad(const Texture3D& tex, const SamplerState& s, vec3 c, vec3 dx, vec3 dy, float bias) {
   if (!complete(tex, s)) return kIncomplete;

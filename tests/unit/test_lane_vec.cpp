@@ -83,6 +83,16 @@ TEST(LaneVec, EachOperationIsGlmsOnEveryLane) {
     expectLanes(raster::minOf(S, A.x), wantF, "std::min");
     for (int l = 0; l < 4; ++l) wantF[l] = std::sqrt(s[l]);
     expectLanes(sqrt(S), wantF, "sqrt");
+    for (int l = 0; l < 4; ++l) wantF[l] = std::abs(s[l]);
+    expectLanes(abs(S), wantF, "abs");
+    const Mask4 pos = S > Lanes4::splat(0.0f), big = A.x > Lanes4::splat(1.0f);
+    unsigned wantOr = 0, wantNot = 0;
+    for (int l = 0; l < 4; ++l) {
+      wantOr |= unsigned(s[l] > 0.0f || a[l].x > 1.0f) << l;
+      wantNot |= unsigned(!(s[l] > 0.0f)) << l;
+    }
+    ASSERT_EQ((pos | big).bits(), wantOr);
+    ASSERT_EQ((!pos).bits(), wantNot);
   }
 }
 

@@ -161,6 +161,67 @@ TEST(SimdPaths, QuadLookupsHonourLevelRangeAndLodClamps) {
   }
 }
 
+TextureCube randomCube(std::mt19937& rng, int size, InternalFormat format) {
+  std::uniform_real_distribution<float> c(0.0f, 1.0f);
+  std::vector<vec4> rgba(size_t(6) * size_t(size) * size_t(size));
+  for (vec4& v : rgba) v = vec4(c(rng), c(rng), c(rng), c(rng));
+  TextureCube tex(format);
+  tex.setLevel(0, size, rgba);
+  tex.generateMipmaps();
+  return tex;
+}
+
+// A cube map's quad lookups (textureQuad on a TextureCube, used by texture() in a quad form)
+// give each lane exactly its own textureGrad: every filter, seamless or not, RGBA8 and the
+// formats that go lane by lane, directions anywhere (face edges and corners included), both
+// magnified and minified, with biases.
+TEST(SimdPaths, CubeQuadLookupsEqualEachLanesTextureGrad) {
+  LevelGuard guard;
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<float> dir(-1.0f, 1.0f), spread(-0.3f, 0.3f), tiny(-0.002f, 0.002f);
+  const TextureCube cubes[] = {randomCube(rng, 16, InternalFormat::RGBA8), randomCube(rng, 8, InternalFormat::SRGB8_ALPHA8),
+                               randomCube(rng, 4, InternalFormat::RGBA16F)};
+  std::vector<SamplerState> states;
+  for (MinFilter min : {MinFilter::Nearest, MinFilter::Linear, MinFilter::NearestMipmapNearest,
+                        MinFilter::LinearMipmapNearest, MinFilter::NearestMipmapLinear, MinFilter::LinearMipmapLinear,
+                        MinFilter::EWA})
+    for (bool seamless : {true, false}) {
+      SamplerState s;
+      s.wrapS = s.wrapT = Wrap::ClampToEdge;
+      s.minFilter = min;
+      s.magFilter = min == MinFilter::Nearest ? MagFilter::Nearest : MagFilter::Linear;
+      s.cubeMapSeamless = seamless;
+      states.push_back(s);
+      s.lodBias = -0.7f;
+      states.push_back(s);
+    }
+  for (simd::Level level : {simd::Level::Scalar, simd::Level::AVX2, simd::Level::AVX512}) {
+    if (int(level) > int(simd::supported())) continue;
+    simd::setLevel(level);
+    for (const TextureCube& tex : cubes)
+      for (const SamplerState& s : states)
+        for (int trial = 0; trial < 60; ++trial) {
+          vec3 at(dir(rng), dir(rng), dir(rng));
+          if (trial % 5 == 1) at = vec3(1.0f, 0.999f, dir(rng));  // along an edge of two faces
+          if (trial % 5 == 2) at = vec3(1.0f, 1.0f, 0.998f);      // at a corner of three
+          const bool magnify = trial % 3 == 0;
+          auto step = [&] { return magnify ? vec3(tiny(rng), tiny(rng), tiny(rng)) : vec3(spread(rng), spread(rng), spread(rng)); };
+          const vec3 dx = step(), dy = step();
+          const vec3 r[4] = {at, at + dx, at - dy, at + dx - dy + vec3(tiny(rng))};
+          const float bias = trial % 4 == 0 ? 0.0f : spread(rng) * 4.0f;
+          const unsigned lanes = trial % 7 == 3 ? 0x5u : 0xfu;
+          vec4 out[4];
+          textureQuad(tex, s, r, bias, out, lanes);
+          for (int k = 0; k < 4; ++k) {
+            if (!(lanes & (1u << k))) continue;
+            ASSERT_TRUE(sameBits(out[k], textureGrad(tex, s, r[k], r[1] - r[0], r[0] - r[2], bias)))
+                << simd::name(level) << " lane " << k << " format " << formatInfo(tex.format()).name << " min filter "
+                << int(s.minFilter) << " seamless " << s.cubeMapSeamless << " trial " << trial;
+          }
+        }
+  }
+}
+
 // pow2Levels: every level sampling may use has power-of-two sides.
 TEST(SimdPaths, Pow2LevelsFollowsTheLevelsInUse) {
   std::mt19937 rng(3);

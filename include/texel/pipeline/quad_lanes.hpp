@@ -35,6 +35,7 @@ struct Lanes4 {
   friend Lanes4 operator/(Lanes4 a, Lanes4 b) { return {_mm_div_ps(a.v, b.v)}; }
   friend Lanes4 operator-(Lanes4 a) { return {_mm_xor_ps(a.v, _mm_set1_ps(-0.0f))}; }  // the sign bit, as -x
   friend Lanes4 sqrt(Lanes4 a) { return {_mm_sqrt_ps(a.v)}; }  // correctly rounded, as sqrtf
+  friend Lanes4 abs(Lanes4 a) { return {_mm_andnot_ps(_mm_set1_ps(-0.0f), a.v)}; }  // the sign bit cleared, as fabsf
   float operator[](int lane) const {
     float f[4];
     store(f);
@@ -57,6 +58,8 @@ inline void storeTransposed(const Lanes4 v[4], float out[4][4]) {
 struct Mask4 {
   __m128 m;
   friend Mask4 operator&(Mask4 a, Mask4 b) { return {_mm_and_ps(a.m, b.m)}; }
+  friend Mask4 operator|(Mask4 a, Mask4 b) { return {_mm_or_ps(a.m, b.m)}; }
+  friend Mask4 operator!(Mask4 a) { return {_mm_xor_ps(a.m, _mm_castsi128_ps(_mm_set1_epi32(-1)))}; }
   unsigned bits() const { return unsigned(_mm_movemask_ps(m)); }  // bit k: lane k
 };
 
@@ -97,6 +100,7 @@ struct Lanes4 {
   friend Lanes4 operator/(Lanes4 a, Lanes4 b) { return zip(a, b, [](float x, float y) { return x / y; }); }
   friend Lanes4 operator-(Lanes4 a) { return {{-a.v[0], -a.v[1], -a.v[2], -a.v[3]}}; }
   friend Lanes4 sqrt(Lanes4 a) { return {{std::sqrt(a.v[0]), std::sqrt(a.v[1]), std::sqrt(a.v[2]), std::sqrt(a.v[3])}}; }
+  friend Lanes4 abs(Lanes4 a) { return {{std::abs(a.v[0]), std::abs(a.v[1]), std::abs(a.v[2]), std::abs(a.v[3])}}; }
   float operator[](int lane) const { return v[lane]; }
 };
 
@@ -108,6 +112,8 @@ inline void storeTransposed(const Lanes4 v[4], float out[4][4]) {
 struct Mask4 {
   unsigned m;  // bit k: lane k
   friend Mask4 operator&(Mask4 a, Mask4 b) { return {a.m & b.m}; }
+  friend Mask4 operator|(Mask4 a, Mask4 b) { return {a.m | b.m}; }
+  friend Mask4 operator!(Mask4 a) { return {~a.m & 0xfu}; }
   unsigned bits() const { return m; }
 };
 

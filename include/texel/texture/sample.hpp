@@ -77,6 +77,10 @@ vec2 textureQueryLod(const TextureCube& tex, const SamplerState& s, vec3 directi
 // k: lane k) are written.
 void textureQuad(const Texture2D& tex, const SamplerState& s, const vec2 c[4], float bias, vec4 out[4],
                  unsigned lanes = 0xfu);
+// The same on a cube map: out[k] == textureGrad(tex, s, r[k], r[1] - r[0], r[0] - r[2], bias)
+// bit for bit (each lane its own lambda, from its own direction).
+void textureQuad(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, vec4 out[4],
+                 unsigned lanes = 0xfu);
 
 namespace detail {
 
@@ -156,14 +160,15 @@ vec4 texture(const Tex& tex, const SamplerState& s, const Fragment<V>& f, Fn&& c
 // texture() in a shader's quad form, the coordinate any expression of the varyings evaluated
 // once on every lane (helpers included: lanes 0-2 give the derivatives): out[k] for each
 // running lane k, exactly what the per-lane texture(tex, s, f, coord, bias) gives that lane.
-// A 2D texture's lanes share one lookup (textureQuad); other targets go lane by lane.
+// A 2D texture's or a cube map's lanes are looked up together (textureQuad); other targets go lane by lane.
 template <class Tex, class V, class Fn>
   requires std::is_invocable_v<Fn, const V&>
 void texture(const Tex& tex, const SamplerState& s, const QuadFragment<V>& q, Fn&& coord, vec4 out[4],
              float bias = 0.0f) {
   using C = std::decay_t<std::invoke_result_t<Fn, const V&>>;
   const C c[4] = {coord(q.in(0)), coord(q.in(1)), coord(q.in(2)), coord(q.in(3))};
-  if constexpr (std::is_same_v<Tex, Texture2D> && std::is_same_v<C, vec2>) {
+  if constexpr ((std::is_same_v<Tex, Texture2D> && std::is_same_v<C, vec2>) ||
+                (std::is_same_v<Tex, TextureCube> && std::is_same_v<C, vec3>)) {
     textureQuad(tex, s, c, bias, out, q.lanes);
   } else {
     q.forEachLane([&](int l) { out[l] = textureGrad(tex, s, c[l], c[1] - c[0], c[0] - c[2], bias); });
