@@ -108,7 +108,7 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) void bilinearQuadRgba8Avx51
   const __m128 k = _mm_set1_ps(1.0f / 255.0f);                                                                \
   const __m128i byte = _mm_set1_epi32(0xff);                                                                  \
   __m128 ch[4];                                                                                               \
-  for (int i = 0; i < 4; ++i) {                                                                               \
+  for (int i = 0; i < C; ++i) {                                                                               \
     const __m128i shift = _mm_cvtsi32_si128(8 * i);                                                           \
     const __m128 d00 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srl_epi32(t00, shift), byte)), k);        \
     const __m128 d10 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srl_epi32(t10, shift), byte)), k);        \
@@ -119,19 +119,46 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) void bilinearQuadRgba8Avx51
     sum = _mm_add_ps(sum, _mm_mul_ps(w01, d01));                                                              \
     ch[i] = _mm_add_ps(sum, _mm_mul_ps(w11, d11));                                                            \
   }                                                                                                           \
+  if constexpr (C < 4) { /* channels the format lacks: 0 filters to 0, alpha 1 to the weights' sum */         \
+    for (int i = C; i < 3; ++i) ch[i] = _mm_setzero_ps();                                                     \
+    ch[3] = _mm_add_ps(_mm_add_ps(_mm_add_ps(w00, w10), w01), w11);                                           \
+  }                                                                                                           \
   _MM_TRANSPOSE4_PS(ch[0], ch[1], ch[2], ch[3]); /* channels across lanes -> one vec4 per lane */             \
   for (int l = 0; l < 4; ++l)                                                                                 \
     if (lanes & (1u << l)) _mm_storeu_ps(&out[l].x, ch[l]);                                                   \
   return true;
 
-__attribute__((target("avx2"))) bool bilinearQuadRepeatPow2Avx2(const uint32_t* texels, int width, int height,
-                                                                 const vec2 c[4], unsigned lanes, vec4 out[4]) {
+// C: the channels the format stores (filter_rgba8.hpp).
+template <int C>
+__attribute__((target("avx2"))) bool bilinearQuadRepeatPow2Avx2C(const uint32_t* texels, int width, int height,
+                                                                  const vec2 c[4], unsigned lanes, vec4 out[4]) {
   TEXEL_BILINEAR_QUAD_REPEAT_POW2
 }
 
-__attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadRepeatPow2Avx512(
+template <int C>
+__attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadRepeatPow2Avx512C(
     const uint32_t* texels, int width, int height, const vec2 c[4], unsigned lanes, vec4 out[4]) {
   TEXEL_BILINEAR_QUAD_REPEAT_POW2
+}
+
+bool bilinearQuadRepeatPow2Avx2(const uint32_t* texels, int width, int height, int channels, const vec2 c[4],
+                                unsigned lanes, vec4 out[4]) {
+  switch (channels) {
+    case 1: return bilinearQuadRepeatPow2Avx2C<1>(texels, width, height, c, lanes, out);
+    case 2: return bilinearQuadRepeatPow2Avx2C<2>(texels, width, height, c, lanes, out);
+    case 3: return bilinearQuadRepeatPow2Avx2C<3>(texels, width, height, c, lanes, out);
+    default: return bilinearQuadRepeatPow2Avx2C<4>(texels, width, height, c, lanes, out);
+  }
+}
+
+bool bilinearQuadRepeatPow2Avx512(const uint32_t* texels, int width, int height, int channels, const vec2 c[4],
+                                  unsigned lanes, vec4 out[4]) {
+  switch (channels) {
+    case 1: return bilinearQuadRepeatPow2Avx512C<1>(texels, width, height, c, lanes, out);
+    case 2: return bilinearQuadRepeatPow2Avx512C<2>(texels, width, height, c, lanes, out);
+    case 3: return bilinearQuadRepeatPow2Avx512C<3>(texels, width, height, c, lanes, out);
+    default: return bilinearQuadRepeatPow2Avx512C<4>(texels, width, height, c, lanes, out);
+  }
 }
 
 #undef TEXEL_BILINEAR_QUAD_REPEAT_POW2
@@ -189,7 +216,7 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadRepeatPow2
   const __m256i byte = _mm256_set1_epi32(0xff);                                                               \
   const __m128 wLower = _mm_set1_ps(1.0f - weight), wUpper = _mm_set1_ps(weight);                             \
   __m128 ch[4];                                                                                               \
-  for (int i = 0; i < 4; ++i) {                                                                               \
+  for (int i = 0; i < C; ++i) {                                                                               \
     const __m128i shift = _mm_cvtsi32_si128(8 * i);                                                           \
     const __m256 d00 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t00, shift), byte)), k); \
     const __m256 d10 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t10, shift), byte)), k); \
@@ -202,29 +229,56 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadRepeatPow2
     /* eq. 8.13's blend, as sample.cpp writes it: (1 - w) lower + w upper */                                  \
     ch[i] = _mm_add_ps(_mm_mul_ps(wLower, _mm256_castps256_ps128(sum)), _mm_mul_ps(wUpper, _mm256_extractf128_ps(sum, 1))); \
   }                                                                                                           \
+  if constexpr (C < 4) { /* channels the format lacks: 0 filters to 0, alpha 1 to the weights' sum */         \
+    for (int i = C; i < 3; ++i) ch[i] = _mm_setzero_ps();                                                     \
+    const __m256 sum = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(w00, w10), w01), w11);                       \
+    ch[3] = _mm_add_ps(_mm_mul_ps(wLower, _mm256_castps256_ps128(sum)), _mm_mul_ps(wUpper, _mm256_extractf128_ps(sum, 1))); \
+  }                                                                                                           \
   _MM_TRANSPOSE4_PS(ch[0], ch[1], ch[2], ch[3]); /* channels across lanes -> one vec4 per lane */             \
   for (int l = 0; l < 4; ++l)                                                                                 \
     if (lanes & (1u << l)) _mm_storeu_ps(&out[l].x, ch[l]);                                                   \
   return true;
 
-__attribute__((target("avx2"))) bool trilinearQuadRepeatPow2Avx2(LevelRgba8 lower, LevelRgba8 upper, float weight,
-                                                                  const vec2 c[4], unsigned lanes, vec4 out[4]) {
+template <int C>
+__attribute__((target("avx2"))) bool trilinearQuadRepeatPow2Avx2C(LevelRgba8 lower, LevelRgba8 upper, float weight,
+                                                                   const vec2 c[4], unsigned lanes, vec4 out[4]) {
   TEXEL_TRILINEAR_QUAD_REPEAT_POW2
 }
 
-__attribute__((target("avx512f,avx512bw,avx512vl"))) bool trilinearQuadRepeatPow2Avx512(
+template <int C>
+__attribute__((target("avx512f,avx512bw,avx512vl"))) bool trilinearQuadRepeatPow2Avx512C(
     LevelRgba8 lower, LevelRgba8 upper, float weight, const vec2 c[4], unsigned lanes, vec4 out[4]) {
   TEXEL_TRILINEAR_QUAD_REPEAT_POW2
+}
+
+bool trilinearQuadRepeatPow2Avx2(LevelRgba8 lower, LevelRgba8 upper, int channels, float weight, const vec2 c[4],
+                                 unsigned lanes, vec4 out[4]) {
+  switch (channels) {
+    case 1: return trilinearQuadRepeatPow2Avx2C<1>(lower, upper, weight, c, lanes, out);
+    case 2: return trilinearQuadRepeatPow2Avx2C<2>(lower, upper, weight, c, lanes, out);
+    case 3: return trilinearQuadRepeatPow2Avx2C<3>(lower, upper, weight, c, lanes, out);
+    default: return trilinearQuadRepeatPow2Avx2C<4>(lower, upper, weight, c, lanes, out);
+  }
+}
+
+bool trilinearQuadRepeatPow2Avx512(LevelRgba8 lower, LevelRgba8 upper, int channels, float weight, const vec2 c[4],
+                                   unsigned lanes, vec4 out[4]) {
+  switch (channels) {
+    case 1: return trilinearQuadRepeatPow2Avx512C<1>(lower, upper, weight, c, lanes, out);
+    case 2: return trilinearQuadRepeatPow2Avx512C<2>(lower, upper, weight, c, lanes, out);
+    case 3: return trilinearQuadRepeatPow2Avx512C<3>(lower, upper, weight, c, lanes, out);
+    default: return trilinearQuadRepeatPow2Avx512C<4>(lower, upper, weight, c, lanes, out);
+  }
 }
 
 #undef TEXEL_TRILINEAR_QUAD_REPEAT_POW2
 
 #else
 
-bool bilinearQuadRepeatPow2Avx2(const uint32_t*, int, int, const vec2*, unsigned, vec4*) { return false; }
-bool bilinearQuadRepeatPow2Avx512(const uint32_t*, int, int, const vec2*, unsigned, vec4*) { return false; }
-bool trilinearQuadRepeatPow2Avx2(LevelRgba8, LevelRgba8, float, const vec2*, unsigned, vec4*) { return false; }
-bool trilinearQuadRepeatPow2Avx512(LevelRgba8, LevelRgba8, float, const vec2*, unsigned, vec4*) { return false; }
+bool bilinearQuadRepeatPow2Avx2(const uint32_t*, int, int, int, const vec2*, unsigned, vec4*) { return false; }
+bool bilinearQuadRepeatPow2Avx512(const uint32_t*, int, int, int, const vec2*, unsigned, vec4*) { return false; }
+bool trilinearQuadRepeatPow2Avx2(LevelRgba8, LevelRgba8, int, float, const vec2*, unsigned, vec4*) { return false; }
+bool trilinearQuadRepeatPow2Avx512(LevelRgba8, LevelRgba8, int, float, const vec2*, unsigned, vec4*) { return false; }
 
 void bilinearQuadRgba8Avx2(const uint32_t texels[16], const float a[4], const float b[4], unsigned lanes,
                            vec4 out[4]) {

@@ -51,17 +51,20 @@ inline void bilinearQuadRgba8(const uint32_t texels[16], const float a[4], const
 // (floorToInt, fracOf, wrapTexel's mask, bilinearRgba8). Writes the lanes in `lanes` and
 // returns true, or returns false (nothing written) when a lane's coordinate is outside
 // floorToInt's plain range (|x| >= 2^30 or NaN) or the level has no SIMD version.
-bool bilinearQuadRepeatPow2Avx2(const uint32_t* texels, int width, int height, const vec2 c[4], unsigned lanes,
-                                vec4 out[4]);
-bool bilinearQuadRepeatPow2Avx512(const uint32_t* texels, int width, int height, const vec2 c[4], unsigned lanes,
-                                  vec4 out[4]);
+// channels: those the format stores (1-4). The others hold 0 and, for alpha, 255 in every
+// texel; they are not filtered but given as filtering them gives: 0, and for alpha the sum
+// of the weights, ((w00 + w10) + w01) + w11, which is what w * (255 / 255) summed is.
+bool bilinearQuadRepeatPow2Avx2(const uint32_t* texels, int width, int height, int channels, const vec2 c[4],
+                                unsigned lanes, vec4 out[4]);
+bool bilinearQuadRepeatPow2Avx512(const uint32_t* texels, int width, int height, int channels, const vec2 c[4],
+                                  unsigned lanes, vec4 out[4]);
 
-inline bool bilinearQuadRepeatPow2(const uint32_t* texels, int width, int height, const vec2 c[4], unsigned lanes,
-                                   vec4 out[4]) {
+inline bool bilinearQuadRepeatPow2(const uint32_t* texels, int width, int height, int channels, const vec2 c[4],
+                                   unsigned lanes, vec4 out[4]) {
 #if defined(__x86_64__)
   switch (simd::active()) {
-    case simd::Level::AVX512: return bilinearQuadRepeatPow2Avx512(texels, width, height, c, lanes, out);
-    case simd::Level::AVX2: return bilinearQuadRepeatPow2Avx2(texels, width, height, c, lanes, out);
+    case simd::Level::AVX512: return bilinearQuadRepeatPow2Avx512(texels, width, height, channels, c, lanes, out);
+    case simd::Level::AVX2: return bilinearQuadRepeatPow2Avx2(texels, width, height, channels, c, lanes, out);
     case simd::Level::Scalar: break;
   }
 #endif
@@ -77,17 +80,18 @@ struct LevelRgba8 {
   const uint32_t* texels;
   int width, height;
 };
-bool trilinearQuadRepeatPow2Avx2(LevelRgba8 lower, LevelRgba8 upper, float weight, const vec2 c[4], unsigned lanes,
-                                 vec4 out[4]);
-bool trilinearQuadRepeatPow2Avx512(LevelRgba8 lower, LevelRgba8 upper, float weight, const vec2 c[4],
+// channels: as for bilinearQuadRepeatPow2.
+bool trilinearQuadRepeatPow2Avx2(LevelRgba8 lower, LevelRgba8 upper, int channels, float weight, const vec2 c[4],
+                                 unsigned lanes, vec4 out[4]);
+bool trilinearQuadRepeatPow2Avx512(LevelRgba8 lower, LevelRgba8 upper, int channels, float weight, const vec2 c[4],
                                    unsigned lanes, vec4 out[4]);
 
-inline bool trilinearQuadRepeatPow2(LevelRgba8 lower, LevelRgba8 upper, float weight, const vec2 c[4],
+inline bool trilinearQuadRepeatPow2(LevelRgba8 lower, LevelRgba8 upper, int channels, float weight, const vec2 c[4],
                                     unsigned lanes, vec4 out[4]) {
 #if defined(__x86_64__)
   switch (simd::active()) {
-    case simd::Level::AVX512: return trilinearQuadRepeatPow2Avx512(lower, upper, weight, c, lanes, out);
-    case simd::Level::AVX2: return trilinearQuadRepeatPow2Avx2(lower, upper, weight, c, lanes, out);
+    case simd::Level::AVX512: return trilinearQuadRepeatPow2Avx512(lower, upper, channels, weight, c, lanes, out);
+    case simd::Level::AVX2: return trilinearQuadRepeatPow2Avx2(lower, upper, channels, weight, c, lanes, out);
     case simd::Level::Scalar: break;
   }
 #endif

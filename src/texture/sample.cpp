@@ -367,8 +367,9 @@ bool repeatsPow2(const TextureLevel& l, const SamplerState& s) {
          (l.height & (l.height - 1)) == 0;
 }
 
-void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, const vec2 c[4], unsigned lanes, bool linear,
-                     vec4 out[4]) {
+// channels: those the format stores (the kernels' shortcut, filter_rgba8.hpp).
+void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, int channels, const vec2 c[4], unsigned lanes,
+                     bool linear, vec4 out[4]) {
   const uint32_t* texels = l.texels.data();
   const size_t w = size_t(l.width);
   if (!linear) {
@@ -385,7 +386,7 @@ void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, const vec2 c[
   // GL_REPEAT on sides that are powers of two is a mask (wrapTexel's own shortcut), taken
   // here without the switch for coordinates well inside int's range.
   const bool repeatPow2 = repeatsPow2(l, s);
-  if (repeatPow2 && filter::bilinearQuadRepeatPow2(texels, l.width, l.height, c, lanes, out)) return;
+  if (repeatPow2 && filter::bilinearQuadRepeatPow2(texels, l.width, l.height, channels, c, lanes, out)) return;
   const unsigned maskX = unsigned(l.width - 1), maskY = unsigned(l.height - 1);
   for (int k = 0; k < 4; ++k) {
     if (!(lanes & (1u << k))) continue;
@@ -448,13 +449,16 @@ void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, const vec2 c[
         const TextureLevel& lower = tex.levelInUse(level);
         const TextureLevel& upper = tex.levelInUse(level + 1);
         if (filter::trilinearQuadRepeatPow2({lower.texels.data(), lower.width, lower.height},
-                                            {upper.texels.data(), upper.width, upper.height}, f, c, lanes, out))
+                                            {upper.texels.data(), upper.width, upper.height}, tex.channels(), f, c,
+                                            lanes, out))
           return true;
         return false;  // a coordinate beyond the kernel's range: the general path
       }
     }
   }
-  filterQuadRgba8(tex.levelInUse(level), s, c, lanes, true, out);
+  const TextureLevel& l = tex.levelInUse(level);  // GL_LINEAR on one level: filterQuadRgba8's kernel
+  if (!filter::bilinearQuadRepeatPow2(l.texels.data(), l.width, l.height, tex.channels(), c, lanes, out))
+    filterQuadRgba8(l, s, tex.channels(), c, lanes, true, out);
   return true;
 }
 
@@ -487,13 +491,14 @@ void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], fl
       const TextureLevel& upper = tex.level(m.next);
       if (repeatsPow2(upper, s) &&
           filter::trilinearQuadRepeatPow2({lower.texels.data(), lower.width, lower.height},
-                                          {upper.texels.data(), upper.width, upper.height}, m.weight, c, lanes, out))
+                                          {upper.texels.data(), upper.width, upper.height}, tex.channels(), m.weight,
+                                          c, lanes, out))
         return;
     }
-    filterQuadRgba8(lower, s, c, lanes, m.linear, out);
+    filterQuadRgba8(lower, s, tex.channels(), c, lanes, m.linear, out);
     if (m.next < 0) return;
     vec4 next[4];
-    filterQuadRgba8(tex.level(m.next), s, c, lanes, m.linear, next);
+    filterQuadRgba8(tex.level(m.next), s, tex.channels(), c, lanes, m.linear, next);
     for (int k = 0; k < 4; ++k)
       if (lanes & (1u << k)) out[k] = (1.0f - m.weight) * out[k] + m.weight * next[k];
     return;

@@ -203,18 +203,22 @@ void Texture::specifyImages(int level, std::span<const Image* const> images, Ima
     for (int z = 0; z < d; ++z) {
       const Image& im = *images[size_t(z)];
       const int n = im.channels();
-      for (int y = 0; y < h; ++y) {
-        const int row = origin == ImageOrigin::BottomLeft ? h - 1 - y : y;
-        for (int x = 0; x < w; ++x) {
-          const uint8_t* p = im.pixel8(x, row);
-          uint32_t t;
-          switch (n) {
-            case 1: t = pack8(p[0], 0, 0, 255); break;
-            case 2: t = pack8(p[0], p[1], 0, 255); break;
-            case 3: t = pack8(p[0], p[1], p[2], 255); break;
-            default: t = pack8(p[0], p[1], p[2], p[3]); break;
-          }
-          texels[(size_t(z) * size_t(h) + size_t(y)) * size_t(w) + size_t(x)] = t;
+      for (int y = 0; y < h; ++y) {  // a row at a time, the channel count decided once per row
+        const uint8_t* p = im.row(origin == ImageOrigin::BottomLeft ? h - 1 - y : y);
+        uint32_t* t = texels.data() + (size_t(z) * size_t(h) + size_t(y)) * size_t(w);
+        switch (n) {
+          case 1:
+            for (int x = 0; x < w; ++x) t[x] = pack8(p[x], 0, 0, 255);
+            break;
+          case 2:
+            for (int x = 0; x < w; ++x) t[x] = pack8(p[2 * x], p[2 * x + 1], 0, 255);
+            break;
+          case 3:
+            for (int x = 0; x < w; ++x) t[x] = pack8(p[3 * x], p[3 * x + 1], p[3 * x + 2], 255);
+            break;
+          default:
+            for (int x = 0; x < w; ++x) t[x] = pack8(p[4 * x], p[4 * x + 1], p[4 * x + 2], p[4 * x + 3]);
+            break;
         }
       }
     }

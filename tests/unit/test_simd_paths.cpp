@@ -72,6 +72,9 @@ TEST(SimdPaths, QuadLookupsEqualEachLanesTextureGrad) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> coord(-2.0f, 3.0f), spread(-0.2f, 0.2f), tiny(-0.002f, 0.002f);
   const Texture2D textures[] = {randomTexture(rng, 64, 64, InternalFormat::RGBA8),
+                                randomTexture(rng, 32, 64, InternalFormat::R8),  // formats of fewer channels:
+                                randomTexture(rng, 16, 32, InternalFormat::RG8),  // the kernels skip the others
+                                randomTexture(rng, 64, 16, InternalFormat::RGB8),
                                 randomTexture(rng, 37, 20, InternalFormat::RGBA8),
                                 randomTexture(rng, 32, 16, InternalFormat::SRGB8_ALPHA8),
                                 randomTexture(rng, 16, 16, InternalFormat::RGBA16F)};

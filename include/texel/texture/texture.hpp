@@ -59,6 +59,7 @@ class Texture {
   InternalFormat format() const { return format_; }
   bool isFloat() const { return isFloat_; }
   bool isSrgb() const { return isSrgb_; }
+  int channels() const { return channels_; }  // the components the format stores (1-4)
 
   int levelCount() const { return int(levels_.size()); }
   const TextureLevel& level(int i) const { return levels_.at(size_t(i)); }
@@ -94,7 +95,11 @@ class Texture {
 
  protected:
   Texture(TextureTarget target, InternalFormat format)
-      : target_(target), format_(format), isFloat_(formatInfo(format).isFloat), isSrgb_(formatInfo(format).isSrgb) {}
+      : target_(target),
+        format_(format),
+        isFloat_(formatInfo(format).isFloat),
+        isSrgb_(formatInfo(format).isSrgb),
+        channels_(formatInfo(format).channels) {}
   // Sizes level `level` as the spec requires (level 0 any size; level n the halving of level
   // 0) and fills it from RGBA values as glTexImage with float data does: 8-bit formats round
   // them to bytes (sRGB ones store them as the encoded values they are), 16F rounds to half.
@@ -111,6 +116,7 @@ class Texture {
   TextureTarget target_;
   InternalFormat format_;
   bool isFloat_, isSrgb_;
+  int channels_;
   int baseLevel_ = 0, maxLevel_ = 1000;
   int lastLevel_ = 0;
   bool mipmapComplete_ = false;
