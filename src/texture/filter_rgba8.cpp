@@ -163,6 +163,40 @@ bool bilinearQuadRepeatPow2Avx512(const uint32_t* texels, int width, int height,
 
 #undef TEXEL_BILINEAR_QUAD_REPEAT_POW2
 
+// The second half of both trilinear kernels: from the eight footprints' fractions a, b and
+// texels t00, t10, t01, t11 (lanes 0-3 the quad's lanes on the lower level, 4-7 on the upper)
+// and the blend weights wLower, wUpper of each lane, the filtered colours in out[lane].
+#define TEXEL_TRILINEAR_FILTER_AND_BLEND                                                                        \
+  /* the weights and, channel by channel, the sum in bilinearRgba8's order */                                 \
+  const __m256 na = _mm256_sub_ps(one, a), nb = _mm256_sub_ps(one, b);                                        \
+  const __m256 w00 = _mm256_mul_ps(na, nb), w10 = _mm256_mul_ps(a, nb), w01 = _mm256_mul_ps(na, b);            \
+  const __m256 w11 = _mm256_mul_ps(a, b);                                                                     \
+  const __m256 k = _mm256_set1_ps(1.0f / 255.0f);                                                             \
+  const __m256i byte = _mm256_set1_epi32(0xff);                                                               \
+  __m128 ch[4];                                                                                               \
+  for (int i = 0; i < C; ++i) {                                                                               \
+    const __m128i shift = _mm_cvtsi32_si128(8 * i);                                                           \
+    const __m256 d00 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t00, shift), byte)), k); \
+    const __m256 d10 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t10, shift), byte)), k); \
+    const __m256 d01 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t01, shift), byte)), k); \
+    const __m256 d11 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t11, shift), byte)), k); \
+    __m256 sum = _mm256_mul_ps(w00, d00);                                                                     \
+    sum = _mm256_add_ps(sum, _mm256_mul_ps(w10, d10));                                                        \
+    sum = _mm256_add_ps(sum, _mm256_mul_ps(w01, d01));                                                        \
+    sum = _mm256_add_ps(sum, _mm256_mul_ps(w11, d11));                                                        \
+    /* eq. 8.13's blend, as sample.cpp writes it: (1 - w) lower + w upper */                                  \
+    ch[i] = _mm_add_ps(_mm_mul_ps(wLower, _mm256_castps256_ps128(sum)), _mm_mul_ps(wUpper, _mm256_extractf128_ps(sum, 1))); \
+  }                                                                                                           \
+  if constexpr (C < 4) { /* channels the format lacks: 0 filters to 0, alpha 1 to the weights' sum */         \
+    for (int i = C; i < 3; ++i) ch[i] = _mm_setzero_ps();                                                     \
+    const __m256 sum = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(w00, w10), w01), w11);                       \
+    ch[3] = _mm_add_ps(_mm_mul_ps(wLower, _mm256_castps256_ps128(sum)), _mm_mul_ps(wUpper, _mm256_extractf128_ps(sum, 1))); \
+  }                                                                                                           \
+  _MM_TRANSPOSE4_PS(ch[0], ch[1], ch[2], ch[3]); /* channels across lanes -> one vec4 per lane */             \
+  for (int l = 0; l < 4; ++l)                                                                                 \
+    if (lanes & (1u << l)) _mm_storeu_ps(&out[l].x, ch[l]);                                                   \
+  return true;
+
 // The body of trilinearQuadRepeatPow2 for both AVX targets: lanes 0-3 of each 256-bit
 // register are the quad's lanes on the lower level, lanes 4-7 the same lanes on the upper.
 #define TEXEL_TRILINEAR_QUAD_REPEAT_POW2                                                                        \
@@ -208,36 +242,8 @@ bool bilinearQuadRepeatPow2Avx512(const uint32_t* texels, int width, int height,
     t[n] = _mm256_set_m128i(_mm_i32gather_epi32(baseUpper, _mm256_extracti128_si256(index[n], 1), 4),         \
                             _mm_i32gather_epi32(baseLower, _mm256_castsi256_si128(index[n]), 4));              \
   const __m256i t00 = t[0], t10 = t[1], t01 = t[2], t11 = t[3];                                               \
-  /* the weights and, channel by channel, the sum in bilinearRgba8's order */                                 \
-  const __m256 na = _mm256_sub_ps(one, a), nb = _mm256_sub_ps(one, b);                                        \
-  const __m256 w00 = _mm256_mul_ps(na, nb), w10 = _mm256_mul_ps(a, nb), w01 = _mm256_mul_ps(na, b);            \
-  const __m256 w11 = _mm256_mul_ps(a, b);                                                                     \
-  const __m256 k = _mm256_set1_ps(1.0f / 255.0f);                                                             \
-  const __m256i byte = _mm256_set1_epi32(0xff);                                                               \
   const __m128 wLower = _mm_set1_ps(1.0f - weight), wUpper = _mm_set1_ps(weight);                             \
-  __m128 ch[4];                                                                                               \
-  for (int i = 0; i < C; ++i) {                                                                               \
-    const __m128i shift = _mm_cvtsi32_si128(8 * i);                                                           \
-    const __m256 d00 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t00, shift), byte)), k); \
-    const __m256 d10 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t10, shift), byte)), k); \
-    const __m256 d01 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t01, shift), byte)), k); \
-    const __m256 d11 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t11, shift), byte)), k); \
-    __m256 sum = _mm256_mul_ps(w00, d00);                                                                     \
-    sum = _mm256_add_ps(sum, _mm256_mul_ps(w10, d10));                                                        \
-    sum = _mm256_add_ps(sum, _mm256_mul_ps(w01, d01));                                                        \
-    sum = _mm256_add_ps(sum, _mm256_mul_ps(w11, d11));                                                        \
-    /* eq. 8.13's blend, as sample.cpp writes it: (1 - w) lower + w upper */                                  \
-    ch[i] = _mm_add_ps(_mm_mul_ps(wLower, _mm256_castps256_ps128(sum)), _mm_mul_ps(wUpper, _mm256_extractf128_ps(sum, 1))); \
-  }                                                                                                           \
-  if constexpr (C < 4) { /* channels the format lacks: 0 filters to 0, alpha 1 to the weights' sum */         \
-    for (int i = C; i < 3; ++i) ch[i] = _mm_setzero_ps();                                                     \
-    const __m256 sum = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(w00, w10), w01), w11);                       \
-    ch[3] = _mm_add_ps(_mm_mul_ps(wLower, _mm256_castps256_ps128(sum)), _mm_mul_ps(wUpper, _mm256_extractf128_ps(sum, 1))); \
-  }                                                                                                           \
-  _MM_TRANSPOSE4_PS(ch[0], ch[1], ch[2], ch[3]); /* channels across lanes -> one vec4 per lane */             \
-  for (int l = 0; l < 4; ++l)                                                                                 \
-    if (lanes & (1u << l)) _mm_storeu_ps(&out[l].x, ch[l]);                                                   \
-  return true;
+  TEXEL_TRILINEAR_FILTER_AND_BLEND
 
 template <int C>
 __attribute__((target("avx2"))) bool trilinearQuadRepeatPow2Avx2C(LevelRgba8 lower, LevelRgba8 upper, float weight,
@@ -273,12 +279,110 @@ bool trilinearQuadRepeatPow2Avx512(LevelRgba8 lower, LevelRgba8 upper, int chann
 
 #undef TEXEL_TRILINEAR_QUAD_REPEAT_POW2
 
+// The body of trilinearQuadCube for both AVX targets: lanes 0-3 are the quad's lanes on the
+// lower level, 4-7 on the upper; a lane's texel (i, j) on its face is texel
+// (face n + j) n + i of the level (sample.cpp's filterCubeLevel, inside the face).
+#define TEXEL_TRILINEAR_QUAD_CUBE                                                                               \
+  const __m128 s4 = _mm_loadu_ps(s), t4 = _mm_loadu_ps(t);                                                    \
+  const float nl = float(lower.size), nu = float(upper.size);                                                 \
+  const __m256 n = _mm256_setr_ps(nl, nl, nl, nl, nu, nu, nu, nu);                                            \
+  const __m256 half = _mm256_set1_ps(0.5f);                                                                   \
+  const __m256 x = _mm256_sub_ps(_mm256_mul_ps(_mm256_set_m128(s4, s4), n), half);                            \
+  const __m256 y = _mm256_sub_ps(_mm256_mul_ps(_mm256_set_m128(t4, t4), n), half);                            \
+  /* floorToInt's range, |x| < 2^30 (false for NaN), on every lane that runs, on both levels */               \
+  const __m256 absMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));                                  \
+  const __m256 range = _mm256_set1_ps(1073741824.0f);                                                         \
+  const int inRange = _mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(_mm256_and_ps(x, absMask), range, _CMP_LT_OQ), \
+                                                       _mm256_cmp_ps(_mm256_and_ps(y, absMask), range, _CMP_LT_OQ))); \
+  const unsigned both = (lanes & 0xfu) | (lanes & 0xfu) << 4;                                                 \
+  if ((unsigned(inRange) & both) != both) return false;                                                        \
+  const __m256i tx = _mm256_cvttps_epi32(x), ty = _mm256_cvttps_epi32(y);                                     \
+  const __m256i i0 = _mm256_add_epi32(tx, _mm256_castps_si256(_mm256_cmp_ps(x, _mm256_cvtepi32_ps(tx), _CMP_LT_OQ))); \
+  const __m256i j0 = _mm256_add_epi32(ty, _mm256_castps_si256(_mm256_cmp_ps(y, _mm256_cvtepi32_ps(ty), _CMP_LT_OQ))); \
+  /* inside the face on both levels: 0 <= i0, j0 and i0 + 1, j0 + 1 < n */                                    \
+  const __m256i ni = _mm256_setr_epi32(lower.size, lower.size, lower.size, lower.size, upper.size, upper.size,   \
+                                       upper.size, upper.size);                                                \
+  const __m256i last = _mm256_sub_epi32(ni, _mm256_set1_epi32(1)), origin = _mm256_setzero_si256();             \
+  const __m256i outside = _mm256_or_si256(_mm256_or_si256(_mm256_cmpgt_epi32(origin, i0), _mm256_cmpgt_epi32(origin, j0)), \
+                                          _mm256_or_si256(_mm256_cmpgt_epi32(_mm256_add_epi32(i0, _mm256_set1_epi32(1)), last), \
+                                                          _mm256_cmpgt_epi32(_mm256_add_epi32(j0, _mm256_set1_epi32(1)), last))); \
+  if (unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(outside))) & both) return false;                       \
+  const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();                                        \
+  __m256 a = _mm256_sub_ps(x, _mm256_cvtepi32_ps(i0)), b = _mm256_sub_ps(y, _mm256_cvtepi32_ps(j0));          \
+  a = _mm256_and_ps(a, _mm256_and_ps(_mm256_cmp_ps(a, zero, _CMP_GE_OQ), _mm256_cmp_ps(a, one, _CMP_LT_OQ)));  \
+  b = _mm256_and_ps(b, _mm256_and_ps(_mm256_cmp_ps(b, zero, _CMP_GE_OQ), _mm256_cmp_ps(b, one, _CMP_LT_OQ)));  \
+  const __m128i f4 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(face));                                 \
+  const __m256i row = _mm256_add_epi32(_mm256_mullo_epi32(_mm256_set_m128i(f4, f4), ni), j0);                 \
+  const __m256i index00 = _mm256_add_epi32(_mm256_mullo_epi32(row, ni), i0);                                  \
+  const int* baseLower = reinterpret_cast<const int*>(lower.texels);                                          \
+  const int* baseUpper = reinterpret_cast<const int*>(upper.texels);                                          \
+  const __m256i ones = _mm256_set1_epi32(1);                                                                  \
+  const __m256i index[4] = {index00, _mm256_add_epi32(index00, ones), _mm256_add_epi32(index00, ni),           \
+                            _mm256_add_epi32(_mm256_add_epi32(index00, ni), ones)};                          \
+  __m256i texel[4]; /* t00, t10, t01, t11 */                                                                  \
+  for (int k = 0; k < 4; ++k) {                                                                               \
+    /* lanes that do not run read texel 0 */                                                                  \
+    const __m256i at = _mm256_and_si256(index[k], _mm256_setr_epi32(-int(lanes & 1u), -int((lanes >> 1) & 1u),   \
+                                        -int((lanes >> 2) & 1u), -int((lanes >> 3) & 1u), -int(lanes & 1u),      \
+                                        -int((lanes >> 1) & 1u), -int((lanes >> 2) & 1u), -int((lanes >> 3) & 1u))); \
+    texel[k] = _mm256_set_m128i(_mm_i32gather_epi32(baseUpper, _mm256_extracti128_si256(at, 1), 4),           \
+                                _mm_i32gather_epi32(baseLower, _mm256_castsi256_si128(at), 4));               \
+  }                                                                                                           \
+  const __m256i t00 = texel[0], t10 = texel[1], t01 = texel[2], t11 = texel[3];                               \
+  const __m128 wUpper = _mm_loadu_ps(weight), wLower = _mm_sub_ps(_mm_set1_ps(1.0f), wUpper);                 \
+  TEXEL_TRILINEAR_FILTER_AND_BLEND
+
+template <int C>
+__attribute__((target("avx2"))) bool trilinearQuadCubeAvx2C(CubeLevelRgba8 lower, CubeLevelRgba8 upper,
+                                                             const int face[4], const float s[4], const float t[4],
+                                                             const float weight[4], unsigned lanes, vec4 out[4]) {
+  TEXEL_TRILINEAR_QUAD_CUBE
+}
+
+template <int C>
+__attribute__((target("avx512f,avx512bw,avx512vl"))) bool trilinearQuadCubeAvx512C(
+    CubeLevelRgba8 lower, CubeLevelRgba8 upper, const int face[4], const float s[4], const float t[4],
+    const float weight[4], unsigned lanes, vec4 out[4]) {
+  TEXEL_TRILINEAR_QUAD_CUBE
+}
+
+bool trilinearQuadCubeAvx2(CubeLevelRgba8 lower, CubeLevelRgba8 upper, int channels, const int face[4],
+                           const float s[4], const float t[4], const float weight[4], unsigned lanes, vec4 out[4]) {
+  switch (channels) {
+    case 1: return trilinearQuadCubeAvx2C<1>(lower, upper, face, s, t, weight, lanes, out);
+    case 2: return trilinearQuadCubeAvx2C<2>(lower, upper, face, s, t, weight, lanes, out);
+    case 3: return trilinearQuadCubeAvx2C<3>(lower, upper, face, s, t, weight, lanes, out);
+    default: return trilinearQuadCubeAvx2C<4>(lower, upper, face, s, t, weight, lanes, out);
+  }
+}
+
+bool trilinearQuadCubeAvx512(CubeLevelRgba8 lower, CubeLevelRgba8 upper, int channels, const int face[4],
+                             const float s[4], const float t[4], const float weight[4], unsigned lanes, vec4 out[4]) {
+  switch (channels) {
+    case 1: return trilinearQuadCubeAvx512C<1>(lower, upper, face, s, t, weight, lanes, out);
+    case 2: return trilinearQuadCubeAvx512C<2>(lower, upper, face, s, t, weight, lanes, out);
+    case 3: return trilinearQuadCubeAvx512C<3>(lower, upper, face, s, t, weight, lanes, out);
+    default: return trilinearQuadCubeAvx512C<4>(lower, upper, face, s, t, weight, lanes, out);
+  }
+}
+
+#undef TEXEL_TRILINEAR_QUAD_CUBE
+#undef TEXEL_TRILINEAR_FILTER_AND_BLEND
+
 #else
 
 bool bilinearQuadRepeatPow2Avx2(const uint32_t*, int, int, int, const vec2*, unsigned, vec4*) { return false; }
 bool bilinearQuadRepeatPow2Avx512(const uint32_t*, int, int, int, const vec2*, unsigned, vec4*) { return false; }
 bool trilinearQuadRepeatPow2Avx2(LevelRgba8, LevelRgba8, int, float, const vec2*, unsigned, vec4*) { return false; }
 bool trilinearQuadRepeatPow2Avx512(LevelRgba8, LevelRgba8, int, float, const vec2*, unsigned, vec4*) { return false; }
+bool trilinearQuadCubeAvx2(CubeLevelRgba8, CubeLevelRgba8, int, const int*, const float*, const float*, const float*,
+                           unsigned, vec4*) {
+  return false;
+}
+bool trilinearQuadCubeAvx512(CubeLevelRgba8, CubeLevelRgba8, int, const int*, const float*, const float*,
+                             const float*, unsigned, vec4*) {
+  return false;
+}
 
 void bilinearQuadRgba8Avx2(const uint32_t texels[16], const float a[4], const float b[4], unsigned lanes,
                            vec4 out[4]) {

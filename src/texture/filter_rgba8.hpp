@@ -98,6 +98,34 @@ inline bool trilinearQuadRepeatPow2(LevelRgba8 lower, LevelRgba8 upper, int chan
   return false;  // the scalar loop in sample.cpp is the reference
 }
 
+// GL_LINEAR_MIPMAP_LINEAR on a cube map's two levels for a quad's lanes whose footprints all
+// lie inside their faces: out[k] = (1 - weight[k]) * bilinear(lower, face[k], s[k], t[k]) +
+// weight[k] * bilinear(upper, ...), exactly sample.cpp's filterCubeLevel on each level and
+// sampleChosen's blend, eight footprints to a register. Returns false (nothing written) when
+// a running lane's footprint crosses a face edge on either level or its coordinate is out of
+// floorToInt's plain range. channels: as for bilinearQuadRepeatPow2.
+struct CubeLevelRgba8 {
+  const uint32_t* texels;  // the six faces, face-major
+  int size;
+};
+bool trilinearQuadCubeAvx2(CubeLevelRgba8 lower, CubeLevelRgba8 upper, int channels, const int face[4],
+                           const float s[4], const float t[4], const float weight[4], unsigned lanes, vec4 out[4]);
+bool trilinearQuadCubeAvx512(CubeLevelRgba8 lower, CubeLevelRgba8 upper, int channels, const int face[4],
+                             const float s[4], const float t[4], const float weight[4], unsigned lanes, vec4 out[4]);
+
+inline bool trilinearQuadCube(CubeLevelRgba8 lower, CubeLevelRgba8 upper, int channels, const int face[4],
+                              const float s[4], const float t[4], const float weight[4], unsigned lanes,
+                              vec4 out[4]) {
+#if defined(__x86_64__)
+  switch (simd::active()) {
+    case simd::Level::AVX512: return trilinearQuadCubeAvx512(lower, upper, channels, face, s, t, weight, lanes, out);
+    case simd::Level::AVX2: return trilinearQuadCubeAvx2(lower, upper, channels, face, s, t, weight, lanes, out);
+    case simd::Level::Scalar: break;
+  }
+#endif
+  return false;  // the scalar loop in sample.cpp is the reference
+}
+
 inline vec4 bilinearRgba8(const uint32_t texels[4], float a, float b) {
 #if defined(__x86_64__)
   switch (simd::active()) {

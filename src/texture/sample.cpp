@@ -650,9 +650,26 @@ void sampleQuadCube(const TextureCube& tex, const SamplerState& s, const vec3 r[
   vec4 level[2][4];
   MipChoice m[4];
   const CubeQuadFaces faces = cubeQuadFaces(tex, s, r, dx, dy);
+  // The common case: every running lane blends the same two levels, GL_LINEAR within them,
+  // and no footprint crosses a face edge: all eight footprints in one kernel.
+  float weight[4] = {0, 0, 0, 0};
+  int first = -1;
+  bool sameLevels = true;
   for (int k = 0; k < 4; ++k) {
     if (!(lanes & (1u << k))) continue;
     m[k] = chooseMip(tex, *iso, faces.lambda[k] + s.lodBias + bias);
+    weight[k] = m[k].weight;
+    sameLevels = sameLevels && m[k].next >= 0 && m[k].linear && (first < 0 || m[k].level == first);
+    first = m[k].level;
+  }
+  if (sameLevels && first >= 0) {
+    const TextureLevel &lower = tex.levelInUse(first), &upper = tex.levelInUse(first + 1);
+    if (filter::trilinearQuadCube({lower.texels.data(), lower.width}, {upper.texels.data(), upper.width},
+                                  tex.channels(), faces.face, faces.s, faces.t, weight, lanes, out))
+      return;
+  }
+  for (int k = 0; k < 4; ++k) {
+    if (!(lanes & (1u << k))) continue;
     const cube::FaceCoord fc{faces.face[k], faces.s[k], faces.t[k]};
     for (int slot = 0; slot < 2; ++slot) {
       const int lv = slot == 0 ? m[k].level : m[k].next;
