@@ -226,8 +226,9 @@ struct MipChoice {
       // eq. 8.13: blend levels floor(lambda) and floor(lambda) + 1 by frac(lambda).
       const float top = float(last - base);
       if (lambda >= top) return {last, -1, 0.0f, linear};
-      const int d1 = base + int(std::floor(lambda));
-      const float f = lambda - std::floor(lambda);
+      const int whole = int(lambda);  // 0 < lambda < top: truncation is floor, without a libm call
+      const int d1 = base + whole;
+      const float f = lambda - float(whole);
       if (f == 0.0f) return {d1, -1, 0.0f, linear};
       return {d1, d1 + 1, f, linear};
     }
@@ -443,8 +444,10 @@ void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, int channels,
     if (lambda >= float(last - base)) {
       level = last;
     } else {
-      level = base + int(std::floor(lambda));
-      const float f = lambda - std::floor(lambda);
+      // 0 < lambda < 2^31: truncation is floor (no libm call; chooseMip's std::floor gives the same).
+      const int whole = int(lambda);
+      level = base + whole;
+      const float f = lambda - float(whole);
       if (f != 0.0f) {  // eq. 8.13: both levels' footprints in one kernel
         const TextureLevel& lower = tex.levelInUse(level);
         const TextureLevel& upper = tex.levelInUse(level + 1);
