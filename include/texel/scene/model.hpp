@@ -25,14 +25,21 @@ struct Model {
   std::optional<Camera> camera;  // a builtin's own view; otherwise framed from the bounds
   std::optional<vec3> background;
 
+  // Mip chains loadModel built on its worker thread (when `sampler` uses mipmaps): a texture
+  // and the same texture with its full chain, for ensureMipmaps to take.
+  std::vector<std::pair<std::shared_ptr<const Texture2D>, std::shared_ptr<const Texture2D>>> builtMipmaps;
+
   const Texture2D* textureFor(int material) const;
-  // Gives every texture a full mip chain (glGenerateMipmap) unless it has levels already.
+  // Gives every texture a full mip chain (glGenerateMipmap) unless it has levels already
+  // (taking those in builtMipmaps).
   void ensureMipmaps();
 };
 
 // Loads an OBJ (rows flipped: vt (0,0) is the image's bottom-left) or a glTF 2.0 model
 // (.gltf, .glb: rows as they are, glTF's UV origin being the top-left) and the textures its
-// materials name or embed. Throws texel::Error naming the file and the reason.
+// materials name or embed. Throws texel::Error naming the file and the reason. (An OBJ's
+// textures named by the .mtl files on its top are decoded on a worker thread while its
+// geometry parses; what it gives and throws is the same.)
 Model loadModel(const std::string& path);
 
 // Replaces every texture of the model with the image in `path` (`texel render --texture`).
