@@ -23,17 +23,21 @@ const Texture2D* Model::textureFor(int material) const {
   return texture.get();
 }
 
+std::shared_ptr<const Texture2D> Model::withMipmaps(const std::shared_ptr<const Texture2D>& t) const {
+  if (!t || t->levelCount() > 1) return t;
+  for (const auto& [texture, withChain] : builtMipmaps)
+    if (texture == t) return withChain;
+  auto copy = std::make_shared<Texture2D>(*t);
+  copy->generateMipmaps();
+  return copy;
+}
+
 void Model::ensureMipmaps() {
   std::map<const Texture2D*, std::shared_ptr<const Texture2D>> done;  // shared textures once
-  for (const auto& [texture, withChain] : builtMipmaps) done.emplace(texture.get(), withChain);
   auto withMips = [&](std::shared_ptr<const Texture2D>& t) {
-    if (!t || t->levelCount() > 1) return;
+    if (!t) return;
     auto it = done.find(t.get());
-    if (it == done.end()) {
-      auto copy = std::make_shared<Texture2D>(*t);
-      copy->generateMipmaps();
-      it = done.emplace(t.get(), std::move(copy)).first;
-    }
+    if (it == done.end()) it = done.emplace(t.get(), withMipmaps(t)).first;
     t = it->second;
   };
   withMips(texture);

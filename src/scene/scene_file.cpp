@@ -474,11 +474,7 @@ class Parser {
       if (model.texture) {
         modelTexture.texture = model.texture;
         modelTexture.sampler = model.sampler;
-        if (usesMipmaps(modelTexture.sampler.minFilter) && model.texture->levelCount() <= 1) {
-          auto copy = std::make_shared<Texture2D>(*model.texture);
-          copy->generateMipmaps();
-          modelTexture.texture = copy;
-        }
+        if (usesMipmaps(modelTexture.sampler.minFilter)) modelTexture.texture = model.withMipmaps(model.texture);
       }
       if (!mesh.materials.empty()) {
         modelColor = mesh.materials[0].baseColor;

@@ -30,8 +30,10 @@ struct Model {
   std::vector<std::pair<std::shared_ptr<const Texture2D>, std::shared_ptr<const Texture2D>>> builtMipmaps;
 
   const Texture2D* textureFor(int material) const;
-  // Gives every texture a full mip chain (glGenerateMipmap) unless it has levels already
-  // (taking those in builtMipmaps).
+  // `t` with a full mip chain (glGenerateMipmap): t itself when it has levels already, the
+  // chain in builtMipmaps when the loader made one, else a new one.
+  std::shared_ptr<const Texture2D> withMipmaps(const std::shared_ptr<const Texture2D>& t) const;
+  // Gives every texture a full mip chain (withMipmaps, each shared texture once).
   void ensureMipmaps();
 };
 
