@@ -57,6 +57,7 @@ add_library(texel
   src/pipeline/vertex_array.cpp
   src/pipeline/framebuffer.cpp
   src/pipeline/clear.cpp
+  src/pipeline/context.cpp
   src/pipeline/thread_pool.cpp
   src/pipeline/simd.cpp
   src/geometry/mesh.cpp

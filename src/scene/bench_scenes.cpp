@@ -66,6 +66,7 @@ struct TexturedUV {  // gl_Position = uMVP * vec4(aPos, 1); oColor = texture(uTe
     gl.position = u.mvp * vec4(vec3(in[0]), 1.0f);
     return {vec2(in[1])};
   }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     return texture(*u.tex, u.sampler, f, &Varyings::uv);
   }
@@ -116,6 +117,7 @@ struct ShadedTexture {  // oColor = vec4(texture(uTex, vUV).rgb * vShade, 1)
     return {vec2(in[1]), in[2].x};
   }
   static vec4 shade(vec4 texel, const Varyings& v) { return vec4(vec3(texel) * v.shade, 1.0f); }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     return shade(texture(*u.tex, u.sampler, f, &Varyings::uv), f.in());
   }

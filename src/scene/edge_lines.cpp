@@ -92,6 +92,7 @@ struct EdgeLineShader {
     gl.position.z -= u.bias * gl.position.w;  // z_ndc -= bias
     return {0.0f};
   }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>&) { return u.color; }
 };
 

@@ -35,6 +35,7 @@ struct SkyboxShader {
     const vec4 p = u.inverseProjection * vec4(c, 1.0f, 1.0f);
     return {vec3(p) / p.w};
   }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     const vec4 c = environment(*u.environment, u.eyeToWorld, f, [](const Varyings& v) { return normalize(v.farPoint); });
     return vec4(vec3(c), 1.0f);

@@ -3,7 +3,8 @@
 //
 //   vertex fetch -> vertex shader -> primitive assembly -> clipping (clip.hpp)
 //   -> divide + viewport -> culling + set-up (setup.hpp) -> binning into tiles
-//   -> per tile: 2x2 quads, interpolation, fragment shader, depth, blend (rasterizer.hpp)
+//   -> per tile: 2x2 quads, interpolation, fragment shader, depth, blend (rasterizer.hpp),
+//      or a depth pass first and then only the visible fragments shaded (hidden_surface.hpp)
 //
 // A shader is a type (see shading/ for examples):
 //   struct MyShader {
@@ -14,6 +15,8 @@
 //     static vec4 fragment(const Uniforms&, Fragment<Varyings>& f);
 //     // optional, the same shader on a whole 2x2 quad (QuadFragment in fragment.hpp):
 //     static void fragmentQuad(const Uniforms&, QuadFragment<Varyings>& q, vec4 color[4]);
+//     // optional: never discards, no side effects, so hidden fragments may go unshaded
+//     static constexpr bool hiddenSurfaceRemoval = true;
 //   };
 // draw<MyShader>(...) instantiates the pipeline for it, so its functions are inlined into
 // the vertex loop and the raster loop: no virtual call, no std::function per pixel. When the
@@ -34,6 +37,7 @@
 #include "texel/pipeline/context.hpp"
 #include "texel/pipeline/fragment.hpp"
 #include "texel/pipeline/framebuffer.hpp"
+#include "texel/pipeline/hidden_surface.hpp"
 #include "texel/pipeline/rasterizer.hpp"
 #include "texel/pipeline/setup.hpp"
 #include "texel/pipeline/state.hpp"
@@ -317,10 +321,17 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   });
 
   // --- Binning: each triangle's bounding box onto the tiles it touches, in submission order. ---
+  // Where hidden-surface removal may apply, each tile also gets an estimate of the area its
+  // triangles cover (hidden_surface.hpp).
+  const HiddenSurfaces hiddenSurfaces =
+      HiddenSurfaceRemovable<Shader> && !st.blend.enabled ? ctx.hiddenSurfaces() : HiddenSurfaces::Off;
+  const bool estimate = hiddenSurfaces == HiddenSurfaces::Auto;
   const int tilesX = (fb.width() + kTileSize - 1) / kTileSize, tilesY = (fb.height() + kTileSize - 1) / kTileSize;
   auto& bins = ctx.bins();
   bins.resize(size_t(tilesX) * size_t(tilesY));
   for (auto& bin : bins) bin.clear();
+  auto& coverage = ctx.binCoverage();
+  if (estimate) coverage.assign(bins.size(), 0.0f);
   bool any = false;
   for (size_t c = 0; c < chunks; ++c)
     for (size_t i = 0; i < parts[c].size(); ++i) {
@@ -329,10 +340,12 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
       for (int ty = t.minY / kTileSize; ty <= t.maxY / kTileSize; ++ty)
         for (int tx = t.minX / kTileSize; tx <= t.maxX / kTileSize; ++tx)
           bins[size_t(ty) * size_t(tilesX) + size_t(tx)].push_back(uint32_t(c << 16 | i));
+      if (estimate) raster::addCoverage(t, tilesX, rx0, ry0, rx1, ry1, coverage);
     }
   if (!any) return;
 
   // --- Rasterization: a tile per task; within a tile, triangles in submission order. ---
+  auto triangleOf = [&](uint32_t name) -> const setup::Triangle<N>& { return parts[name >> 16][name & 0xffffu]; };
   ctx.pool().parallelFor(bins.size(), [&](size_t tile) {
     const auto& bin = bins[tile];
     if (bin.empty()) return;
@@ -340,7 +353,18 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
     const raster::TileRect r{std::max(rx0, tx * kTileSize), std::max(ry0, ty * kTileSize),
                              std::min(rx1, (tx + 1) * kTileSize), std::min(ry1, (ty + 1) * kTileSize)};
     if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
-    for (uint32_t name : bin) raster::rasterizeTriangle<Shader, N>(parts[name >> 16][name & 0xffffu], r, st, uniforms, fb);
+    if constexpr (HiddenSurfaceRemovable<Shader>) {
+      // Shading only the visible fragments pays where the triangles overlap: the depth pass
+      // costs a small part of what shading a hidden quad costs.
+      constexpr float kOverlapForRemoval = 1.25f;
+      const float area = float((r.x1 - r.x0) * (r.y1 - r.y0));
+      if (hiddenSurfaces == HiddenSurfaces::Always ||
+          (estimate && coverage[tile] > kOverlapForRemoval * area)) {
+        raster::rasterizeTileResolved<Shader, N>(bin, triangleOf, r, st, uniforms, fb);
+        return;
+      }
+    }
+    for (uint32_t name : bin) raster::rasterizeTriangle<Shader, N>(triangleOf(name), r, st, uniforms, fb);
   });
 }
 

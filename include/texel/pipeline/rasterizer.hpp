@@ -145,27 +145,111 @@ void writeLanes(T* const rows[2], const T v[4], unsigned lanes) {
     if (lanes & (1u << l)) rows[l >> 1][l & 1] = v[l];
 }
 
+// Each edge function's step over one pixel in x and in y, and each lane's offset from lane 2
+// (the quad's bottom-left pixel), for one triangle.
+struct EdgeSteps {
+  int64_t stepX[3], stepY[3], laneOffset[4][3];
+
+  template <int N>
+  static EdgeSteps of(const setup::Triangle<N>& t) {
+    EdgeSteps s;
+    for (int i = 0; i < 3; ++i) {
+      s.stepX[i] = t.A[size_t(i)] * setup::kOne;
+      s.stepY[i] = t.B[size_t(i)] * setup::kOne;
+      for (int l = 0; l < 4; ++l) s.laneOffset[l][i] = s.stepX[i] * kLaneDX[l] + s.stepY[i] * kLaneDY[l];
+    }
+    return s;
+  }
+};
+
+// The edge functions at the centre of the pixel (x, y), exactly (integers).
+template <int N>
+void edgesAt(const setup::Triangle<N>& t, int x, int y, int64_t e[3]) {
+  const int64_t px = int64_t(x) * setup::kOne + setup::kHalf, py = int64_t(y) * setup::kOne + setup::kHalf;
+  for (int i = 0; i < 3; ++i) e[i] = t.A[size_t(i)] * px + t.B[size_t(i)] * py + t.C[size_t(i)];
+}
+
+// The screen-space barycentrics l1, l2 of a quad's four lanes and their window depth, from
+// the edge functions e at lane 2.
+struct QuadDepth {
+  Lanes4 l1, l2, z;
+
+  template <int N>
+  static QuadDepth of(const LanePlanes<N>& planes, const int64_t e[3], const EdgeSteps& s) {
+    int64_t e1[4], e2[4];
+    for (int l = 0; l < 4; ++l) {
+      e1[l] = e[1] + s.laneOffset[l][1];
+      e2[l] = e[2] + s.laneOffset[l][2];
+    }
+    QuadDepth d;
+    d.l1 = Lanes4::fromInt64(e1) * planes.invArea;
+    d.l2 = Lanes4::fromInt64(e2) * planes.invArea;
+    d.z = clamp01(planes.z0 + d.l1 * planes.dz1 + d.l2 * planes.dz2);  // within the depth range (NaN -> 0)
+    return d;
+  }
+};
+
+// The quad's pixels in the buffers: lane l is pixel l & 1 of the top row (lanes 0, 1) or of
+// the bottom row (lanes 2, 3). (Above the framebuffer's last row the top lanes are never
+// covered; their row pointer then stays inside the buffer.)
+struct QuadPixels {
+  float* depth[2];
+  uint32_t* color[2];
+
+  QuadPixels(Framebuffer& fb, int qx, int qy) {
+    const int top = std::min(qy + 1, fb.height() - 1);
+    depth[0] = fb.depthRow(top) + qx;
+    depth[1] = fb.depthRow(qy) + qx;
+    color[0] = fb.colorRow(top) + qx;
+    color[1] = fb.colorRow(qy) + qx;
+  }
+};
+
+// §17.3.4: the lanes of `mask` whose fragments pass the depth test (all of them when the
+// test is off).
+inline unsigned depthTest(const DrawState& st, const QuadPixels& px, Lanes4 z, unsigned mask) {
+  if (!st.depth.test) return mask;
+  float stored[4] = {0, 0, 0, 0};
+  if (mask == 0xfu) {  // the common case, without a branch per lane
+    stored[0] = px.depth[0][0];
+    stored[1] = px.depth[0][1];
+    stored[2] = px.depth[1][0];
+    stored[3] = px.depth[1][1];
+  } else {
+    for (int l = 0; l < 4; ++l)
+      if (mask & (1u << l)) stored[l] = px.depth[l >> 1][l & 1];
+  }
+  return mask & depthPasses(st.depth.func, z, Lanes4::load(stored));
+}
+
+// How shadeQuad treats the depth buffer.
+enum class QuadPass {
+  Forward,   // depth test, shading, depth and colour writes: the whole of chapter 17 per quad
+  Resolved,  // the lanes given are the visible ones, their depth already written
+             // (hidden_surface.hpp): shading and colour writes only
+};
+
 // Interpolates, tests and shades one quad whose lanes in `mask` are covered; e holds the
 // edge functions at the centre of its bottom-left pixel (lane 2).
-template <class Shader, int N>
+template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
 void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const DrawState& st,
                const typename Shader::Uniforms& u, Framebuffer& fb, int qx, int qy, const int64_t e[3],
-               const int64_t laneOffset[4][3], unsigned mask, std::array<typename Shader::Varyings, 4>& quad,
+               const EdgeSteps& steps, unsigned mask, std::array<typename Shader::Varyings, 4>& quad,
                QuadScratch& scratch) {
   using V = typename Shader::Varyings;
   static constexpr Qualifiers<V> kQualifiers = shaderQualifiers<Shader>();
   const bool perspective = st.perspective == PerspectiveHint::Nicest;
 
   // Interpolate all four lanes (helpers included), the lanes side by side (quad_lanes.hpp).
-  int64_t e1[4], e2[4];
-  for (int l = 0; l < 4; ++l) {
-    e1[l] = e[1] + laneOffset[l][1];
-    e2[l] = e[2] + laneOffset[l][2];
-  }
-  const Lanes4 l1 = Lanes4::fromInt64(e1) * planes.invArea, l2 = Lanes4::fromInt64(e2) * planes.invArea;
+  const QuadDepth d = QuadDepth::of(planes, e, steps);
+  const Lanes4 l1 = d.l1, l2 = d.l2;
   const Lanes4 l0 = Lanes4::splat(1.0f) - l1 - l2;
-  // Within the depth range (NaN -> 0).
-  const Lanes4 zLanes = clamp01(planes.z0 + l1 * planes.dz1 + l2 * planes.dz2);
+  const QuadPixels px(fb, qx, qy);
+  unsigned live = mask;
+  if constexpr (kPass == QuadPass::Forward) {
+    live = depthTest(st, px, d.z, mask);
+    if (!live) return;
+  }
   const Lanes4 p0 = l0 * planes.invW0, p1 = l1 * planes.invW1, p2 = l2 * planes.invW2;
   const Lanes4 sum = p0 + p1 + p2;
   // Perspective-correct barycentrics, eq. 14.9; where 1/w overflows (w near 1e-30 after
@@ -173,7 +257,7 @@ void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const D
   const Mask4 finiteSum = (sum > Lanes4::splat(0.0f)) & (sum < Lanes4::splat(3.0e38f));
   const Lanes4 b1 = select(finiteSum, p1 / sum, l1), b2 = select(finiteSum, p2 / sum, l2);
   float z[4], oneOverW[4];
-  zLanes.store(z);
+  d.z.store(z);
   sum.store(oneOverW);
   [[maybe_unused]] Lanes4 varyingLanes[N > 0 ? N : 1];  // the varyings across the lanes, for the quad form
   if constexpr (N > 0) {
@@ -202,27 +286,6 @@ void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const D
       for (int l = 0; l < 4; ++l) std::memcpy(lanesOut[l] + sizeof(float) * size_t(k), &lanes[l], sizeof(float));
     }
   }
-  // The quad's pixels in the buffers: lane l is pixel l & 1 of the top row (lanes 0, 1) or of
-  // the bottom row (lanes 2, 3). (Above the framebuffer's last row the top lanes are never
-  // covered; their row pointer then stays inside the buffer.)
-  const int top = std::min(qy + 1, fb.height() - 1);
-  float* depth[2] = {fb.depthRow(top) + qx, fb.depthRow(qy) + qx};
-  uint32_t* pixels[2] = {fb.colorRow(top) + qx, fb.colorRow(qy) + qx};
-  unsigned live = mask;
-  if (st.depth.test) {
-    float stored[4] = {0, 0, 0, 0};
-    if (mask == 0xfu) {  // the common case, without a branch per lane
-      stored[0] = depth[0][0];
-      stored[1] = depth[0][1];
-      stored[2] = depth[1][0];
-      stored[3] = depth[1][1];
-    } else {
-      for (int l = 0; l < 4; ++l)
-        if (mask & (1u << l)) stored[l] = depth[l >> 1][l & 1];
-    }
-    live &= depthPasses(st.depth.func, zLanes, Lanes4::load(stored));
-  }
-  if (!live) return;
   vec4 colors[4] = {};  // lanes that do not run stay 0 (packRGBA8 converts all four)
   unsigned discarded = 0;
   if constexpr (HasQuadForm<Shader>) {  // the shader's quad form: all running lanes in one call
@@ -261,53 +324,42 @@ void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const D
   // blend, colour write.
   const unsigned written = live & ~discarded;
   if (!written) return;
-  if (st.depth.test && st.depth.write) writeLanes(depth, z, written);
+  if (kPass == QuadPass::Forward && st.depth.test && st.depth.write) writeLanes(px.depth, z, written);
   if (!st.colorWrite) return;
   uint32_t packed[4];
   if (st.blend.enabled) {
     for (int l = 0; l < 4; ++l)
-      if (written & (1u << l)) packed[l] = packRGBA8(blend(st.blend, colors[l], unpackRGBA8(pixels[l >> 1][l & 1])));
+      if (written & (1u << l)) packed[l] = packRGBA8(blend(st.blend, colors[l], unpackRGBA8(px.color[l >> 1][l & 1])));
   } else {
     packRGBA8(colors, packed);
   }
-  writeLanes(pixels, packed, written);
+  writeLanes(px.color, packed, written);
 }
 
-// Walks the triangle over the tile in kBlock x kBlock blocks: a block that no pixel centre of
-// can be inside an edge is skipped, one wholly inside all three edges needs no edge test per
-// quad (E is linear, so its extremes over a block are at the block's corners).
-template <class Shader, int N>
-void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const DrawState& st,
-                       const typename Shader::Uniforms& u, Framebuffer& fb) {
+// Walks the triangle over the tile in kBlock x kBlock blocks and calls
+// quadFn(qx, qy, e, mask) for every quad with a covered lane inside the tile (mask: those
+// lanes; e: the edge functions at lane 2). A block that no pixel centre of can be inside an
+// edge is skipped, one wholly inside all three edges needs no edge test per quad (E is
+// linear, so its extremes over a block are at the block's corners).
+template <int N, class QuadFn>
+void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const TileRect& r, QuadFn&& quadFn) {
   // Quads are aligned to even pixel coordinates; tiles are too.
   const int qx0 = std::max(t.minX, r.x0) & ~1, qy0 = std::max(t.minY, r.y0) & ~1;
   const int qx1 = std::min(t.maxX, r.x1 - 1), qy1 = std::min(t.maxY, r.y1 - 1);
   if (qx0 > qx1 || qy0 > qy1) return;
 
-  // One pixel's step of each edge function, and each lane's offset from lane 2.
-  int64_t stepX[3], stepY[3], laneOffset[4][3], quadMax[3], blockMin[3], blockMax[3];
+  int64_t quadMax[3], blockMin[3], blockMax[3];
   for (int i = 0; i < 3; ++i) {
-    stepX[i] = t.A[size_t(i)] * setup::kOne;
-    stepY[i] = t.B[size_t(i)] * setup::kOne;
-    for (int l = 0; l < 4; ++l) laneOffset[l][i] = stepX[i] * kLaneDX[l] + stepY[i] * kLaneDY[l];
-    quadMax[i] = std::max({laneOffset[0][i], laneOffset[1][i], laneOffset[2][i], laneOffset[3][i]});
-    const int64_t dx = stepX[i] * (kBlock - 1), dy = stepY[i] * (kBlock - 1);
+    quadMax[i] = std::max({s.laneOffset[0][i], s.laneOffset[1][i], s.laneOffset[2][i], s.laneOffset[3][i]});
+    const int64_t dx = s.stepX[i] * (kBlock - 1), dy = s.stepY[i] * (kBlock - 1);
     blockMin[i] = std::min<int64_t>(dx, 0) + std::min<int64_t>(dy, 0);
     blockMax[i] = std::max<int64_t>(dx, 0) + std::max<int64_t>(dy, 0);
   }
-
-  std::array<typename Shader::Varyings, 4> quad;
-  QuadScratch scratch;
-  const LanePlanes<N> planes = LanePlanes<N>::template of<Shader>(t);
-
   for (int by = qy0; by <= qy1; by += kBlock) {
-    // Edge functions at the centre of the block row's bottom-left pixel.
-    const int64_t py = int64_t(by) * setup::kOne + setup::kHalf;
-    const int64_t px = int64_t(qx0) * setup::kOne + setup::kHalf;
-    int64_t eb[3];
-    for (int i = 0; i < 3; ++i) eb[i] = t.A[size_t(i)] * px + t.B[size_t(i)] * py + t.C[size_t(i)];
-    for (int bx = qx0; bx <= qx1; bx += kBlock, eb[0] += kBlock * stepX[0], eb[1] += kBlock * stepX[1],
-             eb[2] += kBlock * stepX[2]) {
+    int64_t eb[3];  // the edge functions at the centre of the block row's bottom-left pixel
+    edgesAt(t, qx0, by, eb);
+    for (int bx = qx0; bx <= qx1; bx += kBlock, eb[0] += kBlock * s.stepX[0], eb[1] += kBlock * s.stepX[1],
+             eb[2] += kBlock * s.stepX[2]) {
       bool any = true, all = true;
       for (int i = 0; i < 3; ++i) {
         any = any && eb[i] + blockMax[i] >= t.bias[size_t(i)];
@@ -317,26 +369,41 @@ void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const Dra
       const int yEnd = std::min(by + kBlock - 1, qy1), xEnd = std::min(bx + kBlock - 1, qx1);
       const bool inRect = bx >= r.x0 && by >= r.y0 && bx + kBlock <= r.x1 && by + kBlock <= r.y1;
       int64_t row[3] = {eb[0], eb[1], eb[2]};
-      for (int qy = by; qy <= yEnd; qy += 2, row[0] += 2 * stepY[0], row[1] += 2 * stepY[1], row[2] += 2 * stepY[2]) {
+      for (int qy = by; qy <= yEnd;
+           qy += 2, row[0] += 2 * s.stepY[0], row[1] += 2 * s.stepY[1], row[2] += 2 * s.stepY[2]) {
         int64_t e[3] = {row[0], row[1], row[2]};
-        for (int qx = bx; qx <= xEnd; qx += 2, e[0] += 2 * stepX[0], e[1] += 2 * stepX[1], e[2] += 2 * stepX[2]) {
+        for (int qx = bx; qx <= xEnd; qx += 2, e[0] += 2 * s.stepX[0], e[1] += 2 * s.stepX[1], e[2] += 2 * s.stepX[2]) {
           unsigned mask = inRect ? 0xfu : lanesInside(r, qx, qy);
           if (!all) {  // lane l is inside where E_i + offset_i - bias_i >= 0 for all three: no sign bit set
             if (e[0] + quadMax[0] < t.bias[0] || e[1] + quadMax[1] < t.bias[1] || e[2] + quadMax[2] < t.bias[2])
               continue;  // no lane inside one of the edges
             unsigned covered = 0;
             for (int l = 0; l < 4; ++l) {
-              const int64_t d = (e[0] + laneOffset[l][0] - t.bias[0]) | (e[1] + laneOffset[l][1] - t.bias[1]) |
-                                (e[2] + laneOffset[l][2] - t.bias[2]);
+              const int64_t d = (e[0] + s.laneOffset[l][0] - t.bias[0]) | (e[1] + s.laneOffset[l][1] - t.bias[1]) |
+                                (e[2] + s.laneOffset[l][2] - t.bias[2]);
               covered |= unsigned(d >= 0) << l;
             }
             mask &= covered;
           }
-          if (mask) shadeQuad<Shader, N>(t, planes, st, u, fb, qx, qy, e, laneOffset, mask, quad, scratch);
+          if (mask) quadFn(qx, qy, e, mask);
         }
       }
     }
   }
+}
+
+// Rasterizes the triangle over the tile: every covered quad interpolated, depth-tested,
+// shaded and written in turn.
+template <class Shader, int N>
+void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const DrawState& st,
+                       const typename Shader::Uniforms& u, Framebuffer& fb) {
+  std::array<typename Shader::Varyings, 4> quad;
+  QuadScratch scratch;
+  const LanePlanes<N> planes = LanePlanes<N>::template of<Shader>(t);
+  const EdgeSteps steps = EdgeSteps::of(t);
+  forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
+    shadeQuad<Shader, N>(t, planes, st, u, fb, qx, qy, e, steps, mask, quad, scratch);
+  });
 }
 
 }  // namespace texel::raster

@@ -56,6 +56,7 @@ struct Unlit {
     gl.position = u.projection * (u.modelView * in[kPosition]);
     return {vec2(u.uvTransform * vec3(vec2(in[kTexCoord]), 1.0f))};
   }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return baseColor(u, f, &Varyings::uv); }
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
     baseColor(u, q, &Varyings::uv, color);
@@ -84,6 +85,7 @@ struct Flat {
     const PhongTerms t = phong(u.light, N, normalize(-p));
     return vec4(vec3(c) * t.diffuse + t.specular, c.a);
   }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     const vec3 N = faceNormal(f.dFdx(&Varyings::eyePos), f.dFdy(&Varyings::eyePos));
     return lit(u, N, f.in().eyePos, baseColor(u, f, &Varyings::uv));
@@ -114,6 +116,7 @@ struct Gouraud {
     return {vec2(u.uvTransform * vec3(vec2(in[kTexCoord]), 1.0f)), t.diffuse, t.specular};
   }
   static vec4 lit(const Varyings& v, vec4 c) { return vec4(vec3(c) * v.diffuse + v.specular, c.a); }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return lit(f.in(), baseColor(u, f, &Varyings::uv)); }
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
     baseColor(u, q, &Varyings::uv, color);
@@ -139,6 +142,7 @@ struct Phong {
     const PhongTerms t = phong(u.light, N, normalize(-v.eyePos));
     return vec4(vec3(c) * t.diffuse + t.specular, c.a);
   }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     return lit(u, f.in(), f.frontFacing, baseColor(u, f, &Varyings::uv));
   }

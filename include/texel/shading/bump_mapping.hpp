@@ -156,6 +156,7 @@ struct BlinnBumpLit {
   using Uniforms = SceneUniforms;
   using Varyings = TangentSpaceVaryings;
   static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return tangentSpaceVertex(u, in, gl); }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     return shadePerturbed(u, f, [&](const ShaderMaterial& m, const Varyings& v, vec3 N) {
       if (!m.height) return N;
@@ -173,6 +174,7 @@ struct NormalMapLit {
   using Uniforms = SceneUniforms;
   using Varyings = TangentSpaceVaryings;
   static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return tangentSpaceVertex(u, in, gl); }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     return shadePerturbed(u, f, [&](const ShaderMaterial& m, const Varyings& v, vec3 N) {
       if (!m.normalMap) return N;

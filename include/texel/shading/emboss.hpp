@@ -56,6 +56,7 @@ struct EmbossRelief {
   using Uniforms = SceneUniforms;
   using Varyings = TangentSpaceVaryings;
   static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return tangentSpaceVertex(u, in, gl); }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     const ShaderMaterial& m = *u.material;
     const Varyings& v = f.in();

@@ -30,6 +30,7 @@ struct ReflectionMap {
     const vec3 N = normalize(v.normalEye);
     return u.invViewRotation * reflect(I, N);  // I - 2 dot(N, I) N
   }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     const vec4 c = texture(*u.environment, u.sampler, f, [&](const Varyings& v) { return reflectedWorld(u, v); });
     return vec4(vec3(c), 1.0f);

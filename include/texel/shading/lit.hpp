@@ -37,6 +37,7 @@ struct UnlitSurface {
   static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) {
     return {surfaceVertex(u, in, gl).uv};
   }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     LitTerms unlit;
     unlit.diffuse = vec3(1);
@@ -58,6 +59,7 @@ struct FlatLit {
     const SurfaceVertex s = surfaceVertex(u, in, gl);
     return {s.eyePos, s.uv};
   }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     const vec3 p = f.in().eyePos;
     // The face normal: the surface's tangents along window x and y.
@@ -87,6 +89,7 @@ struct GouraudLit {
     const LitTerms back = illuminate(u, *u.material, s.eyePos, -N, V);
     return {s.uv, front.diffuse, front.specular, back.diffuse, back.specular};
   }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     const Varyings& v = f.in();
     const LitTerms t = f.frontFacing ? LitTerms{v.frontDiffuse, v.frontSpecular} : LitTerms{v.backDiffuse, v.backSpecular};
@@ -100,6 +103,7 @@ struct PerFragmentLit {
   using Uniforms = SceneUniforms;
   using Varyings = SurfaceVaryings;
   static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return surfaceVaryings(u, in, gl); }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     const Varyings& v = f.in();
     const vec3 N = faceForward(v.normal, f.frontFacing);

@@ -81,6 +81,7 @@ struct EnvironmentSurface {
 };
 
 struct ReflectSurface : EnvironmentSurface {
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     const vec4 surface = lit(u, f);
     if (!u.environment) return surface;
@@ -91,6 +92,7 @@ struct ReflectSurface : EnvironmentSurface {
 };
 
 struct RefractSurface : EnvironmentSurface {
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     if (!u.environment) return lit(u, f);
     const bool ff = f.frontFacing;
@@ -102,6 +104,7 @@ struct RefractSurface : EnvironmentSurface {
 };
 
 struct FresnelSurface : EnvironmentSurface {
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     if (!u.environment) return lit(u, f);
     const bool ff = f.frontFacing;

@@ -46,6 +46,7 @@ struct SilhouetteShader {
   using Uniforms = SceneUniforms;
   using Varyings = SurfaceVaryings;
   static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return surfaceVaryings(u, in, gl); }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     const ShaderMaterial& m = *u.material;
     const Varyings& v = f.in();

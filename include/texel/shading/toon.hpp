@@ -70,6 +70,7 @@ struct ToonShader {
     lightArriving(u.lights[0], P, lightDir);  // the direction only: the slides' tones ignore attenuation
     return std::max(dot(lightDir, n), 0.0f);
   }
+  static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     const ShaderMaterial& m = *u.material;
     const Varyings& v = f.in();

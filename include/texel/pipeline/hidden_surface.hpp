@@ -1,0 +1,181 @@
+// texel/pipeline/hidden_surface.hpp — hidden-surface removal before shading, per tile: the
+// tile's triangles are first rasterized for depth alone, recording for each pixel which
+// triangle's fragment was the last to pass the depth test; then each quad is shaded once for
+// each triangle that owns one of its pixels, for those pixels only. (Tile-based GPUs call
+// this deferred shading; a visibility buffer holds the owners.)
+//
+// The picture is the forward one bit for bit when the draw meets three conditions, which
+// draw.hpp checks:
+//   - blending is off, so a pixel's colour is the colour of the last fragment written to it,
+//     whatever came before: the owner's;
+//   - the shader never discards, so whether a fragment is written depends only on the depth
+//     test, which the depth pass runs in submission order exactly as the forward path would
+//     (the depth buffer passes through the same values, GL_LESS ties go to the first, LEQUAL
+//     ties to the last fragment);
+//   - the shader has no side effects, so leaving the hidden fragments unshaded changes
+//     nothing else.
+// A lane's colour does not depend on which other lanes of its quad run (fragment.hpp's quad
+// contract): the helpers still give the derivatives, from the owner's own interpolation.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "texel/pipeline/context.hpp"
+#include "texel/pipeline/rasterizer.hpp"
+
+namespace texel {
+
+// A shader declares that texel may shade only the fragments that stay visible with
+//   static constexpr bool hiddenSurfaceRemoval = true;
+// which promises that it never discards and has no side effects.
+template <class Shader>
+concept HiddenSurfaceRemovable = requires {
+  requires bool(Shader::hiddenSurfaceRemoval);
+};
+
+namespace raster {
+
+// The area, in pixels, of the part of triangle t inside the window rectangle
+// [x0, x1) x [y0, y1): the rectangle clipped by the three edges (E_i >= 0, setup.hpp; pixel
+// x's left side is X = x * kOne), then the shoelace formula.
+template <int N>
+double coveredArea(const setup::Triangle<N>& t, int x0, int y0, int x1, int y1) {
+  constexpr int kMax = 4 + 3;  // each edge adds at most one corner
+  double px[kMax], py[kMax];
+  const double one = double(setup::kOne);
+  int n = 4;
+  px[0] = x0 * one, py[0] = y0 * one;
+  px[1] = x1 * one, py[1] = y0 * one;
+  px[2] = x1 * one, py[2] = y1 * one;
+  px[3] = x0 * one, py[3] = y1 * one;
+  for (int i = 0; i < 3 && n > 0; ++i) {
+    const double A = double(t.A[size_t(i)]), B = double(t.B[size_t(i)]), C = double(t.C[size_t(i)]);
+    double qx[kMax], qy[kMax];
+    int m = 0;
+    for (int k = 0; k < n; ++k) {
+      const int j = (k + 1) % n;
+      const double dk = A * px[k] + B * py[k] + C, dj = A * px[j] + B * py[j] + C;
+      if (dk >= 0 && m < kMax) qx[m] = px[k], qy[m++] = py[k];
+      if ((dk >= 0) != (dj >= 0) && m < kMax) {
+        const double s = dk / (dk - dj);
+        qx[m] = px[k] + s * (px[j] - px[k]), qy[m++] = py[k] + s * (py[j] - py[k]);
+      }
+    }
+    n = m;
+    std::copy_n(qx, m, px);
+    std::copy_n(qy, m, py);
+  }
+  double twice = 0;
+  for (int k = 0; k < n; ++k) twice += px[k] * py[(k + 1) % n] - px[(k + 1) % n] * py[k];
+  return std::abs(twice) / (2 * one * one);
+}
+
+// Adds to coverage[tile] the pixel area that triangle t covers in each tile its box touches,
+// inside the raster area [rx0, rx1) x [ry0, ry1): exactly for a triangle larger than a
+// tile, and for a smaller one its area spread evenly over the tiles (one, mostly).
+template <int N>
+void addCoverage(const setup::Triangle<N>& t, int tilesX, int rx0, int ry0, int rx1, int ry1,
+                 std::vector<float>& coverage) {
+  const int tx0 = t.minX / kTileSize, tx1 = t.maxX / kTileSize, ty0 = t.minY / kTileSize, ty1 = t.maxY / kTileSize;
+  const int tiles = (tx1 - tx0 + 1) * (ty1 - ty0 + 1);
+  // 1 / invArea is twice the area in fixed-point units (setup.hpp).
+  const double area = 1.0 / (double(t.invArea) * double(2 * setup::kOne * setup::kOne));
+  const bool exact = area > double(kTileSize * kTileSize) && tiles > 1;
+  for (int ty = ty0; ty <= ty1; ++ty)
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      float& c = coverage[size_t(ty) * size_t(tilesX) + size_t(tx)];
+      if (!exact) {
+        c += float(area / tiles);
+        continue;
+      }
+      c += float(coveredArea(t, std::max(rx0, tx * kTileSize), std::max(ry0, ty * kTileSize),
+                             std::min(rx1, (tx + 1) * kTileSize), std::min(ry1, (ty + 1) * kTileSize)));
+    }
+}
+
+// Which triangle of a tile's bin owns each pixel of the tile. The origin is the tile's
+// lower-left corner rounded down to even coordinates (quads are aligned to those), so a
+// tile's quads fit in (kTileSize + 2)^2 pixels even when the scissor cuts it at odd ones.
+struct TileOwners {
+  static constexpr uint32_t kNone = ~0u;
+  static constexpr int kSide = kTileSize + 2;
+  int x0, y0;
+  uint32_t owner[kSide * kSide];
+
+  explicit TileOwners(const TileRect& r) : x0(r.x0 & ~1), y0(r.y0 & ~1) {
+    for (int y = r.y0; y < r.y1; ++y)
+      for (int x = r.x0; x < r.x1; ++x) at(x, y) = kNone;
+  }
+  uint32_t& at(int x, int y) { return owner[(y - y0) * kSide + (x - x0)]; }
+};
+
+// Rasterizes the triangles of one tile's bin (bin[k] is named by triangleOf) with
+// hidden-surface removal; the same picture as rasterizeTriangle over the bin in order.
+template <class Shader, int N, class TriangleOf>
+void rasterizeTileResolved(std::span<const uint32_t> bin, TriangleOf&& triangleOf, const TileRect& r,
+                           const DrawState& st, const typename Shader::Uniforms& u, Framebuffer& fb) {
+  TileOwners owners(r);
+  // Pass 1, depth: each covered quad's depth test and write (rasterizer.hpp), in submission
+  // order; the lanes that pass take the triangle as their owner.
+  for (size_t k = 0; k < bin.size(); ++k) {
+    const setup::Triangle<N>& t = triangleOf(bin[k]);
+    const LanePlanes<N> planes = LanePlanes<N>::template of<Shader>(t);
+    const EdgeSteps steps = EdgeSteps::of(t);
+    const bool writeDepth = st.depth.test && st.depth.write;
+    forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
+      const QuadDepth d = QuadDepth::of(planes, e, steps);
+      const QuadPixels px(fb, qx, qy);
+      const unsigned live = depthTest(st, px, d.z, mask);
+      if (!live) return;
+      if (writeDepth) {
+        float z[4];
+        d.z.store(z);
+        writeLanes(px.depth, z, live);
+      }
+      const uint32_t id = uint32_t(k);
+      uint32_t* rows[2] = {&owners.at(qx, qy + 1), &owners.at(qx, qy)};
+      const uint32_t ids[4] = {id, id, id, id};
+      writeLanes(rows, ids, live);
+    });
+  }
+  if (!st.colorWrite) return;  // nothing to shade: the shader has no other effect
+
+  // Pass 2, shading: each quad once per owner, with the owner's lanes running.
+  std::array<typename Shader::Varyings, 4> quad;
+  QuadScratch scratch;
+  uint32_t current = TileOwners::kNone;  // the triangle whose planes are below
+  const setup::Triangle<N>* t = nullptr;
+  std::optional<LanePlanes<N>> planes;
+  EdgeSteps steps{};
+  for (int qy = owners.y0; qy < r.y1; qy += 2)
+    for (int qx = owners.x0; qx < r.x1; qx += 2) {
+      const unsigned inside = lanesInside(r, qx, qy);
+      uint32_t id[4];
+      for (int l = 0; l < 4; ++l)
+        id[l] = inside & (1u << l) ? owners.at(qx + kLaneDX[l], qy + kLaneDY[l]) : TileOwners::kNone;
+      unsigned pending = 0;
+      for (int l = 0; l < 4; ++l) pending |= unsigned(id[l] != TileOwners::kNone) << l;
+      while (pending) {
+        const uint32_t k = id[__builtin_ctz(pending)];
+        unsigned lanes = 0;
+        for (int l = 0; l < 4; ++l) lanes |= unsigned(id[l] == k) << l;
+        pending &= ~lanes;
+        if (k != current) {
+          current = k;
+          t = &triangleOf(bin[k]);
+          planes.emplace(LanePlanes<N>::template of<Shader>(*t));
+          steps = EdgeSteps::of(*t);
+        }
+        int64_t e[3];
+        edgesAt(*t, qx, qy, e);
+        shadeQuad<Shader, N, QuadPass::Resolved>(*t, *planes, st, u, fb, qx, qy, e, steps, lanes, quad, scratch);
+      }
+    }
+}
+
+}  // namespace raster
+}  // namespace texel
