@@ -271,6 +271,34 @@ TEST(HiddenSurfaces, AutoChoosesByOverlap) {
   EXPECT_EQ(invocations(HiddenSurfaces::Auto, six), kW * kH);
 }
 
+// Auto's tile-by-tile choice: overlapping tiles only; the first few resolved and measured,
+// then resolved only while the forward path would shade kGain times as many quads, with a
+// measured probe every kProbeEvery candidates.
+TEST(HiddenSurfaces, AutoFollowsWhatTheProbesMeasure) {
+  using raster::ResolveChoice;
+  const float area = 4096.0f;
+  EXPECT_TRUE(ResolveChoice(HiddenSurfaces::Always).resolve(0.0f, area));
+  EXPECT_FALSE(ResolveChoice(HiddenSurfaces::Off).resolve(10 * area, area));
+
+  ResolveChoice frontToBack(HiddenSurfaces::Auto);
+  EXPECT_FALSE(frontToBack.resolve(area, area)) << "one layer is not a candidate";
+  for (int n = 0; n < ResolveChoice::kFirstProbes; ++n) {
+    EXPECT_TRUE(frontToBack.resolve(3 * area, area)) << "probe " << n;
+    frontToBack.record({1000, 1000});  // the forward path would have shaded no more
+  }
+  int resolved = 0;
+  for (int n = ResolveChoice::kFirstProbes; n < 4 * ResolveChoice::kProbeEvery; ++n)
+    resolved += frontToBack.resolve(3 * area, area);
+  EXPECT_EQ(resolved, 3) << "only the probes at candidates 16, 32 and 48";
+
+  ResolveChoice backToFront(HiddenSurfaces::Auto);
+  for (int n = 0; n < ResolveChoice::kFirstProbes; ++n) {
+    EXPECT_TRUE(backToFront.resolve(3 * area, area));
+    backToFront.record({3000, 1000});
+  }
+  for (int n = 0; n < 20; ++n) EXPECT_TRUE(backToFront.resolve(3 * area, area)) << n;
+}
+
 // texel's own shaders with a quad form, textured and lit, on a sphere whose back faces are
 // drawn too (culling off): the same pictures in every mode.
 TEST(HiddenSurfaces, QuadFormShadersGiveTheForwardPictures) {

@@ -381,6 +381,29 @@ TEST(FillRule, LargeTrianglesCrossingTileBoundariesMatchTheReference) {
                          "bigger than the framebuffer");
 }
 
+// Long triangles from far outside the framebuffer (up to 20000 px away, inside the guard
+// band, so not clipped), nearly horizontal or vertical edges among them: the edge walk's row
+// spans (rasterizer.hpp), found in floating point from edge functions of up to ~2^45, must
+// still hold every covered quad.
+TEST(FillRule, FarAwayAndNearlyAxisAlignedEdgesMatchTheReference) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<float> far(-20000.0f, 20000.0f), near(-8.0f, 264.0f), tiny(-0.02f, 0.02f);
+  auto onGrid = [](vec2 p) { return glm::round(p * 256.0f) / 256.0f; };
+  for (int k = 0; k < 80 && !HasFailure(); ++k) {
+    std::array<vec2, 3> t;
+    if (k % 2 == 0) {  // a far vertex and two near ones
+      t = {onGrid(vec2(far(rng), far(rng))), onGrid(vec2(near(rng), near(rng))), onGrid(vec2(near(rng), near(rng)))};
+    } else {  // a long, nearly horizontal (or vertical) sliver across the framebuffer
+      const float y = near(rng), x = near(rng);
+      t = k % 4 == 1 ? std::array<vec2, 3>{onGrid(vec2(-15000.0f, y)), onGrid(vec2(15000.0f, y + tiny(rng) * 100.0f)),
+                                           onGrid(vec2(near(rng), y + 3.0f + tiny(rng)))}
+                     : std::array<vec2, 3>{onGrid(vec2(x, -15000.0f)), onGrid(vec2(x + tiny(rng) * 100.0f, 15000.0f)),
+                                           onGrid(vec2(x - 2.5f, near(rng)))};
+    }
+    expectMatchesReference(256, 256, {t}, "far " + std::to_string(k));
+  }
+}
+
 TEST(FillRule, BothWindingsCoverTheSamePixels) {
   // expectMatchesReference draws every case both ways; here, explicitly, one triangle with
   // vertices on pixel centres (its edges run through centres).

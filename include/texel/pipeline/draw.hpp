@@ -345,6 +345,7 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   if (!any) return;
 
   // --- Rasterization: a tile per task; within a tile, triangles in submission order. ---
+  raster::ResolveChoice choice(hiddenSurfaces);
   auto triangleOf = [&](uint32_t name) -> const setup::Triangle<N>& { return parts[name >> 16][name & 0xffffu]; };
   ctx.pool().parallelFor(bins.size(), [&](size_t tile) {
     const auto& bin = bins[tile];
@@ -354,13 +355,8 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
                              std::min(rx1, (tx + 1) * kTileSize), std::min(ry1, (ty + 1) * kTileSize)};
     if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
     if constexpr (HiddenSurfaceRemovable<Shader>) {
-      // Shading only the visible fragments pays where the triangles overlap: the depth pass
-      // costs a small part of what shading a hidden quad costs.
-      constexpr float kOverlapForRemoval = 1.25f;
-      const float area = float((r.x1 - r.x0) * (r.y1 - r.y0));
-      if (hiddenSurfaces == HiddenSurfaces::Always ||
-          (estimate && coverage[tile] > kOverlapForRemoval * area)) {
-        raster::rasterizeTileResolved<Shader, N>(bin, triangleOf, r, st, uniforms, fb);
+      if (choice.resolve(estimate ? coverage[tile] : 0.0f, float((r.x1 - r.x0) * (r.y1 - r.y0)))) {
+        choice.record(raster::rasterizeTileResolved<Shader, N>(bin, triangleOf, r, st, uniforms, fb));
         return;
       }
     }

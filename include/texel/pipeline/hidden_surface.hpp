@@ -19,8 +19,8 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
-#include <optional>
 #include <span>
 #include <vector>
 
@@ -113,12 +113,19 @@ struct TileOwners {
   uint32_t& at(int x, int y) { return owner[(y - y0) * kSide + (x - x0)]; }
 };
 
+// What a tile's hidden-surface removal saved: the quads the forward path would have shaded
+// (a triangle's quad with a lane past the depth test at its turn) and the quads shaded.
+struct ResolveCounts {
+  uint64_t forwardQuads = 0, shadedQuads = 0;
+};
+
 // Rasterizes the triangles of one tile's bin (bin[k] is named by triangleOf) with
 // hidden-surface removal; the same picture as rasterizeTriangle over the bin in order.
 template <class Shader, int N, class TriangleOf>
-void rasterizeTileResolved(std::span<const uint32_t> bin, TriangleOf&& triangleOf, const TileRect& r,
+ResolveCounts rasterizeTileResolved(std::span<const uint32_t> bin, TriangleOf&& triangleOf, const TileRect& r,
                            const DrawState& st, const typename Shader::Uniforms& u, Framebuffer& fb) {
   TileOwners owners(r);
+  ResolveCounts counts;
   // Pass 1, depth: each covered quad's depth test and write (rasterizer.hpp), in submission
   // order; the lanes that pass take the triangle as their owner.
   for (size_t k = 0; k < bin.size(); ++k) {
@@ -131,6 +138,7 @@ void rasterizeTileResolved(std::span<const uint32_t> bin, TriangleOf&& triangleO
       const QuadPixels px(fb, qx, qy);
       const unsigned live = depthTest(st, px, d.z, mask);
       if (!live) return;
+      ++counts.forwardQuads;
       if (writeDepth) {
         float z[4];
         d.z.store(z);
@@ -142,15 +150,22 @@ void rasterizeTileResolved(std::span<const uint32_t> bin, TriangleOf&& triangleO
       writeLanes(rows, ids, live);
     });
   }
-  if (!st.colorWrite) return;  // nothing to shade: the shader has no other effect
+  if (!st.colorWrite) return counts;  // nothing to shade: the shader has no other effect
 
-  // Pass 2, shading: each quad once per owner, with the owner's lanes running.
+  // Pass 2, shading: each quad once per owner, with the owner's lanes running. A triangle's
+  // interpolation planes are made the first time it owns a quad and kept for the tile (in
+  // this thread's cache, stamped with the tile it was made for).
+  struct Owner {
+    LanePlanes<N> planes;
+    EdgeSteps steps;
+    uint64_t stamp = 0;
+  };
+  thread_local std::vector<Owner> cache;
+  thread_local uint64_t stamp = 0;
+  if (cache.size() < bin.size()) cache.resize(bin.size());
+  ++stamp;
   std::array<typename Shader::Varyings, 4> quad;
   QuadScratch scratch;
-  uint32_t current = TileOwners::kNone;  // the triangle whose planes are below
-  const setup::Triangle<N>* t = nullptr;
-  std::optional<LanePlanes<N>> planes;
-  EdgeSteps steps{};
   for (int qy = owners.y0; qy < r.y1; qy += 2)
     for (int qx = owners.x0; qx < r.x1; qx += 2) {
       const unsigned inside = lanesInside(r, qx, qy);
@@ -164,18 +179,57 @@ void rasterizeTileResolved(std::span<const uint32_t> bin, TriangleOf&& triangleO
         unsigned lanes = 0;
         for (int l = 0; l < 4; ++l) lanes |= unsigned(id[l] == k) << l;
         pending &= ~lanes;
-        if (k != current) {
-          current = k;
-          t = &triangleOf(bin[k]);
-          planes.emplace(LanePlanes<N>::template of<Shader>(*t));
-          steps = EdgeSteps::of(*t);
+        const setup::Triangle<N>& t = triangleOf(bin[k]);
+        Owner& o = cache[k];
+        if (o.stamp != stamp) {
+          o.planes = LanePlanes<N>::template of<Shader>(t);
+          o.steps = EdgeSteps::of(t);
+          o.stamp = stamp;
         }
         int64_t e[3];
-        edgesAt(*t, qx, qy, e);
-        shadeQuad<Shader, N, QuadPass::Resolved>(*t, *planes, st, u, fb, qx, qy, e, steps, lanes, quad, scratch);
+        edgesAt(t, qx, qy, e);
+        shadeQuad<Shader, N, QuadPass::Resolved>(t, o.planes, st, u, fb, qx, qy, e, o.steps, lanes, quad, scratch);
+        ++counts.shadedQuads;
       }
     }
+  return counts;
 }
+
+// Auto's choice, tile by tile, within one draw. A tile is a candidate when its triangles
+// cover it more than kOverlap times over (addCoverage's estimate); but overlap alone does
+// not say how much the forward path would shade in vain: that depends on the order of the
+// triangles (drawn front to back, hidden fragments fail the depth test before any shading).
+// So the draw's first candidate tiles, and then one in every kProbeEvery, are resolved and
+// measured (ResolveCounts), and the others follow what the measurements say: resolved while
+// the forward path would shade kGain times as many quads. The picture is the same whichever
+// a tile takes, so the choice may follow the order the threads happen to take tiles in.
+class ResolveChoice {
+ public:
+  static constexpr float kOverlap = 1.25f;
+  static constexpr int kFirstProbes = 4, kProbeEvery = 16;
+  static constexpr double kGain = 1.2;
+
+  explicit ResolveChoice(HiddenSurfaces mode) : mode_(mode) {}
+
+  // Whether the tile whose raster area is `area` pixels and whose triangles are estimated
+  // to cover `covered` pixels is resolved.
+  bool resolve(float covered, float area) {
+    if (mode_ != HiddenSurfaces::Auto) return mode_ == HiddenSurfaces::Always;
+    if (!(covered > kOverlap * area)) return false;
+    const int n = candidates_.fetch_add(1, std::memory_order_relaxed);
+    if (n < kFirstProbes || n % kProbeEvery == 0) return true;
+    return double(forward_.load(std::memory_order_relaxed)) > kGain * double(shaded_.load(std::memory_order_relaxed));
+  }
+  void record(const ResolveCounts& c) {
+    forward_.fetch_add(c.forwardQuads, std::memory_order_relaxed);
+    shaded_.fetch_add(c.shadedQuads, std::memory_order_relaxed);
+  }
+
+ private:
+  HiddenSurfaces mode_;
+  std::atomic<int> candidates_{0};
+  std::atomic<uint64_t> forward_{0}, shaded_{0};
+};
 
 }  // namespace raster
 }  // namespace texel

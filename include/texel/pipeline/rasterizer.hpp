@@ -87,9 +87,6 @@ struct TileRect {
   int x0, y0, x1, y1;
 };
 
-// The block the edge walk tests as a whole: kBlock x kBlock pixels, (kBlock/2)^2 quads.
-inline constexpr int kBlock = 8;
-
 // Which lanes of the quad at (qx, qy) lie inside the tile rectangle.
 inline unsigned lanesInside(const TileRect& r, int qx, int qy) {
   const unsigned left = qx >= r.x0 && qx < r.x1, right = qx + 1 >= r.x0 && qx + 1 < r.x1;
@@ -127,9 +124,6 @@ struct LanePlanes {
     }
     return p;
   }
-
- private:
-  LanePlanes() = default;
 };
 
 // Stores the values of the lanes in `lanes` of a quad to the buffer rows[0] (lanes 0, 1: the
@@ -336,58 +330,103 @@ void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const D
   writeLanes(px.color, packed, written);
 }
 
-// Walks the triangle over the tile in kBlock x kBlock blocks and calls
-// quadFn(qx, qy, e, mask) for every quad with a covered lane inside the tile (mask: those
-// lanes; e: the edge functions at lane 2). A block that no pixel centre of can be inside an
-// edge is skipped, one wholly inside all three edges needs no edge test per quad (E is
-// linear, so its extremes over a block are at the block's corners).
+// Narrows [lo, hi], a span of quads j of a quad row, to the quads where an edge's value
+// v + j * step is >= 0, given t = -v / step, the j where it crosses 0 (step != 0). t comes
+// from double arithmetic, so the bound is moved one quad outward (`widen`: the span keeps
+// every such quad, perhaps one more) or inward (it keeps only such quads); t's error is far
+// below a quad wherever the bound lands inside a tile's row, and beyond the row it is clamped.
+inline void narrowSpan(double t, bool rising, bool widen, int& lo, int& hi) {
+  t = std::clamp(t, -4.0, double(hi) + 4.0);
+  const int below = int(t + 8.0) - 8;  // floor(t): t + 8 > 0 truncates down
+  const int above = below + (double(below) < t ? 1 : 0);  // ceil(t)
+  if (rising)  // step > 0: j >= t
+    lo = std::max(lo, widen ? above - 1 : above + 1);
+  else  // j <= t
+    hi = std::min(hi, widen ? below + 1 : below - 1);
+}
+
+// Walks the triangle over the tile a quad row at a time and calls quadFn(qx, qy, e, mask)
+// for every quad with a covered lane inside the tile (mask: those lanes; e: the edge functions
+// at lane 2). Where a row is wide enough to pay for it, only the span of quads that can touch
+// all three edges' insides is visited, and inside the span of quads that lie wholly inside
+// them no quad needs an edge test (E is linear: along a row a quad is inside an edge from
+// some quad on, or up to one, and that quad moves by the same amount from row to row).
 template <int N, class QuadFn>
 void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const TileRect& r, QuadFn&& quadFn) {
   // Quads are aligned to even pixel coordinates; tiles are too.
   const int qx0 = std::max(t.minX, r.x0) & ~1, qy0 = std::max(t.minY, r.y0) & ~1;
   const int qx1 = std::min(t.maxX, r.x1 - 1), qy1 = std::min(t.maxY, r.y1 - 1);
   if (qx0 > qx1 || qy0 > qy1) return;
+  const int last = (qx1 - qx0) / 2;  // the row's last quad
+  constexpr int kSpanFrom = 4;       // rows of fewer quads are tested quad by quad
+  const bool spans = last + 1 >= kSpanFrom;
 
-  int64_t quadMax[3], blockMin[3], blockMax[3];
+  int64_t first[3];  // the edge functions at the centre of the first row's first quad's lane 2
+  edgesAt(t, qx0, qy0, first);
+  int64_t quadStep[3], someOff[3], allOff[3], rowStep[3];
   for (int i = 0; i < 3; ++i) {
-    quadMax[i] = std::max({s.laneOffset[0][i], s.laneOffset[1][i], s.laneOffset[2][i], s.laneOffset[3][i]});
-    const int64_t dx = s.stepX[i] * (kBlock - 1), dy = s.stepY[i] * (kBlock - 1);
-    blockMin[i] = std::min<int64_t>(dx, 0) + std::min<int64_t>(dy, 0);
-    blockMax[i] = std::max<int64_t>(dx, 0) + std::max<int64_t>(dy, 0);
+    quadStep[i] = 2 * s.stepX[i];
+    rowStep[i] = 2 * s.stepY[i];
+    // The offsets that make "some lane inside" and "all four lanes inside" a sign test of
+    // the value at lane 2.
+    someOff[i] = std::max({s.laneOffset[0][i], s.laneOffset[1][i], s.laneOffset[2][i], s.laneOffset[3][i]}) - t.bias[size_t(i)];
+    allOff[i] = std::min({s.laneOffset[0][i], s.laneOffset[1][i], s.laneOffset[2][i], s.laneOffset[3][i]}) - t.bias[size_t(i)];
   }
-  for (int by = qy0; by <= qy1; by += kBlock) {
-    int64_t eb[3];  // the edge functions at the centre of the block row's bottom-left pixel
-    edgesAt(t, qx0, by, eb);
-    for (int bx = qx0; bx <= qx1; bx += kBlock, eb[0] += kBlock * s.stepX[0], eb[1] += kBlock * s.stepX[1],
-             eb[2] += kBlock * s.stepX[2]) {
-      bool any = true, all = true;
-      for (int i = 0; i < 3; ++i) {
-        any = any && eb[i] + blockMax[i] >= t.bias[size_t(i)];
-        all = all && eb[i] + blockMin[i] >= t.bias[size_t(i)];
-      }
-      if (!any) continue;
-      const int yEnd = std::min(by + kBlock - 1, qy1), xEnd = std::min(bx + kBlock - 1, qx1);
-      const bool inRect = bx >= r.x0 && by >= r.y0 && bx + kBlock <= r.x1 && by + kBlock <= r.y1;
-      int64_t row[3] = {eb[0], eb[1], eb[2]};
-      for (int qy = by; qy <= yEnd;
-           qy += 2, row[0] += 2 * s.stepY[0], row[1] += 2 * s.stepY[1], row[2] += 2 * s.stepY[2]) {
-        int64_t e[3] = {row[0], row[1], row[2]};
-        for (int qx = bx; qx <= xEnd; qx += 2, e[0] += 2 * s.stepX[0], e[1] += 2 * s.stepX[1], e[2] += 2 * s.stepX[2]) {
-          unsigned mask = inRect ? 0xfu : lanesInside(r, qx, qy);
-          if (!all) {  // lane l is inside where E_i + offset_i - bias_i >= 0 for all three: no sign bit set
-            if (e[0] + quadMax[0] < t.bias[0] || e[1] + quadMax[1] < t.bias[1] || e[2] + quadMax[2] < t.bias[2])
-              continue;  // no lane inside one of the edges
-            unsigned covered = 0;
-            for (int l = 0; l < 4; ++l) {
-              const int64_t d = (e[0] + s.laneOffset[l][0] - t.bias[0]) | (e[1] + s.laneOffset[l][1] - t.bias[1]) |
-                                (e[2] + s.laneOffset[l][2] - t.bias[2]);
-              covered |= unsigned(d >= 0) << l;
-            }
-            mask &= covered;
-          }
-          if (mask) quadFn(qx, qy, e, mask);
+
+  // Each row's spans first: [lo, hi] may touch all three insides, [allLo, allHi] is wholly
+  // inside them. For an edge, the crossing t = -(E + offset) / step moves by the same amount
+  // from row to row.
+  const int rows = (qy1 - qy0) / 2 + 1;
+  struct Span {
+    int lo, hi, allLo, allHi;
+  };
+  Span span[kTileSize / 2 + 1];
+  for (int k = 0; k < rows; ++k) span[k] = {0, last, spans ? 0 : last + 1, last};
+  if (spans) {
+    for (int i = 0; i < 3; ++i) {
+      if (quadStep[i] == 0) {  // a horizontal edge: the same for a whole row
+        for (int k = 0; k < rows; ++k) {
+          const int64_t e = first[i] + k * rowStep[i];
+          if (e + someOff[i] < 0) span[k].lo = last + 1;
+          if (e + allOff[i] < 0) span[k].allLo = last + 1;
         }
+        continue;
       }
+      const double inv = 1.0 / double(quadStep[i]), dt = -double(rowStep[i]) * inv;
+      double tSome = -double(first[i] + someOff[i]) * inv, tAll = -double(first[i] + allOff[i]) * inv;
+      const bool rising = quadStep[i] > 0;
+      for (int k = 0; k < rows; ++k, tSome += dt, tAll += dt) {
+        narrowSpan(tSome, rising, true, span[k].lo, span[k].hi);
+        narrowSpan(tAll, rising, false, span[k].allLo, span[k].allHi);
+      }
+    }
+  }
+
+  // The quads whose lanes are all inside the tile in x: qx >= r.x0 and qx + 1 < r.x1.
+  const int rectLo = std::max(0, (r.x0 - qx0 + 1) / 2);
+  const int rectHi = r.x1 - 2 - qx0 >= 0 ? std::min(last, (r.x1 - 2 - qx0) / 2) : -1;
+  for (int k = 0; k < rows; ++k) {
+    const Span sp = span[k];
+    if (sp.lo > sp.hi) continue;
+    const int qy = qy0 + 2 * k;
+    const bool rowInRect = qy >= r.y0 && qy + 1 < r.y1;
+    const int fullLo = rowInRect ? rectLo : last + 1, fullHi = rectHi;  // quads wholly inside the tile
+    int64_t e[3];
+    for (int i = 0; i < 3; ++i) e[i] = first[i] + k * rowStep[i] + sp.lo * quadStep[i];
+    for (int j = sp.lo; j <= sp.hi; ++j, e[0] += quadStep[0], e[1] += quadStep[1], e[2] += quadStep[2]) {
+      const int qx = qx0 + 2 * j;
+      unsigned mask = j >= fullLo && j <= fullHi ? 0xfu : lanesInside(r, qx, qy);
+      if (j < sp.allLo || j > sp.allHi) {  // lane l is inside where E_i + offset_i - bias_i >= 0 for all three
+        if (e[0] + someOff[0] < 0 || e[1] + someOff[1] < 0 || e[2] + someOff[2] < 0) continue;
+        unsigned covered = 0;
+        for (int l = 0; l < 4; ++l) {
+          const int64_t d = (e[0] + s.laneOffset[l][0] - t.bias[0]) | (e[1] + s.laneOffset[l][1] - t.bias[1]) |
+                            (e[2] + s.laneOffset[l][2] - t.bias[2]);
+          covered |= unsigned(d >= 0) << l;
+        }
+        mask &= covered;
+      }
+      if (mask) quadFn(qx, qy, e, mask);
     }
   }
 }
