@@ -405,14 +405,16 @@ void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const T
   // The quads whose lanes are all inside the tile in x: qx >= r.x0 and qx + 1 < r.x1.
   const int rectLo = std::max(0, (r.x0 - qx0 + 1) / 2);
   const int rectHi = r.x1 - 2 - qx0 >= 0 ? std::min(last, (r.x1 - 2 - qx0) / 2) : -1;
-  for (int k = 0; k < rows; ++k) {
+  int64_t row[3] = {first[0], first[1], first[2]};  // at the row's first quad
+  for (int k = 0; k < rows; ++k, row[0] += rowStep[0], row[1] += rowStep[1], row[2] += rowStep[2]) {
     const Span sp = span[k];
     if (sp.lo > sp.hi) continue;
     const int qy = qy0 + 2 * k;
     const bool rowInRect = qy >= r.y0 && qy + 1 < r.y1;
     const int fullLo = rowInRect ? rectLo : last + 1, fullHi = rectHi;  // quads wholly inside the tile
-    int64_t e[3];
-    for (int i = 0; i < 3; ++i) e[i] = first[i] + k * rowStep[i] + sp.lo * quadStep[i];
+    int64_t e[3] = {row[0], row[1], row[2]};
+    if (sp.lo > 0)
+      for (int i = 0; i < 3; ++i) e[i] += sp.lo * quadStep[i];
     for (int j = sp.lo; j <= sp.hi; ++j, e[0] += quadStep[0], e[1] += quadStep[1], e[2] += quadStep[2]) {
       const int qx = qx0 + 2 * j;
       unsigned mask = j >= fullLo && j <= fullHi ? 0xfu : lanesInside(r, qx, qy);
