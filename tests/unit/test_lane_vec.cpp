@@ -75,6 +75,16 @@ TEST(LaneVec, EachOperationIsGlmsOnEveryLane) {
     expectLanes(normalize(A), want, "normalize");
     for (int l = 0; l < 4; ++l) want[l] = reflect(a[l], b[l]);
     expectLanes(reflect(A, B), want, "reflect");
+    const mat3 m(a[0], b[1], vec3(s[2], s[3], component(rng)));
+    // (A NaN's sign and payload are not kept by the compiler across the product's
+    // commutative multiplications, so here any NaN stands for any other.)
+    const Vec3x4 MA = m * A;
+    for (int l = 0; l < 4; ++l)
+      for (int c = 0; c < 3; ++c) {
+        const float got = MA.lane(l)[c], expect = (m * a[l])[c];
+        ASSERT_TRUE(same(got, expect) || (std::isnan(got) && std::isnan(expect)))
+            << "mat3 * lane " << l << " component " << c << ": " << got << " vs " << expect;
+      }
     for (int l = 0; l < 4; ++l) want[l] = s[l] > 0.0f ? a[l] : b[l];
     expectLanes(select(S > Lanes4::splat(0.0f), A, B), want, "select");
     for (int l = 0; l < 4; ++l) wantF[l] = std::max(s[l], a[l].x);

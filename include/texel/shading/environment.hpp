@@ -4,6 +4,7 @@
 #pragma once
 
 #include "texel/pipeline/fragment.hpp"
+#include "texel/pipeline/lane_vec.hpp"
 #include "texel/pipeline/vertex_array.hpp"
 #include "texel/texture/sample.hpp"
 
@@ -35,8 +36,12 @@ struct ReflectionMap {
     const vec4 c = texture(*u.environment, u.sampler, f, [&](const Varyings& v) { return reflectedWorld(u, v); });
     return vec4(vec3(c), 1.0f);
   }
+  // The quad form: R of all four lanes at once (lane_vec.hpp, glm's operations in glm's order).
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
-    texture(*u.environment, u.sampler, q, [&](const Varyings& v) { return reflectedWorld(u, v); }, color);
+    const Vec3x4 I = normalize(q.inQuad(&Varyings::posEye)), N = normalize(q.inQuad(&Varyings::normalEye));
+    const Vec3x4 R = u.invViewRotation * reflect(I, N);
+    const vec3 r[4] = {R.lane(0), R.lane(1), R.lane(2), R.lane(3)};
+    textureQuad(*u.environment, u.sampler, r, 0.0f, color, q.lanes);
     q.forEachLane([&](int l) { color[l] = vec4(vec3(color[l]), 1.0f); });
   }
 };
