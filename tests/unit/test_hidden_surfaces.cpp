@@ -69,6 +69,16 @@ struct Picture {
   std::vector<float> depth;
 };
 
+Picture pictureOf(const Framebuffer& fb) {
+  Picture p;
+  for (int y = 0; y < fb.height(); ++y)
+    for (int x = 0; x < fb.width(); ++x) {
+      p.color.push_back(fb.color(x, y));
+      p.depth.push_back(fb.depth(x, y));
+    }
+  return p;
+}
+
 size_t differing(const Picture& a, const Picture& b) {
   size_t n = 0;
   for (size_t i = 0; i < a.color.size(); ++i)
@@ -116,13 +126,7 @@ Picture drawPicture(HiddenSurfaces mode, const DrawState& st, const Verts& v, co
   const size_t half = twoDraws ? v.pos.size() / 2 / 3 * 3 : v.pos.size();
   draw<S>(ctx, fb, st, va, u, DrawCall::arrays(0, half));
   if (twoDraws) draw<S>(ctx, fb, st, va, u, DrawCall::arrays(half, v.pos.size() - half));
-  Picture p;
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x) {
-      p.color.push_back(fb.color(x, y));
-      p.depth.push_back(fb.depth(x, y));
-    }
-  return p;
+  return pictureOf(fb);
 }
 
 struct Case {
@@ -334,13 +338,7 @@ TEST(HiddenSurfaces, QuadFormShadersGiveTheForwardPictures) {
     fb.clearColor(vec4(0, 0, 0, 1));
     fb.clearDepth(1.0f);
     draw<S>(ctx, fb, st, va, u, DrawCall::elements(mesh.indices));
-    Picture p;
-    for (int y = 0; y < kH; ++y)
-      for (int x = 0; x < kW; ++x) {
-        p.color.push_back(fb.color(x, y));
-        p.depth.push_back(fb.depth(x, y));
-      }
-    return p;
+    return pictureOf(fb);
   };
   const Picture unlit = picture.template operator()<shaders::Unlit>(HiddenSurfaces::Off);
   EXPECT_EQ(differing(picture.template operator()<shaders::Unlit>(HiddenSurfaces::Always), unlit), 0u);
