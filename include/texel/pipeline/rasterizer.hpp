@@ -373,62 +373,67 @@ void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const T
     allOff[i] = std::min({s.laneOffset[0][i], s.laneOffset[1][i], s.laneOffset[2][i], s.laneOffset[3][i]}) - t.bias[size_t(i)];
   }
 
-  // Each row's spans first: [lo, hi] may touch all three insides, [allLo, allHi] is wholly
-  // inside them. For an edge, the crossing t = -(E + offset) / step moves by the same amount
-  // from row to row.
-  const int rows = (qy1 - qy0) / 2 + 1;
-  struct Span {
-    int lo, hi, allLo, allHi;
-  };
-  Span span[kTileSize / 2 + 1];
-  for (int k = 0; k < rows; ++k) span[k] = {0, last, spans ? 0 : last + 1, last};
-  if (spans) {
-    for (int i = 0; i < 3; ++i) {
-      if (quadStep[i] == 0) {  // a horizontal edge: the same for a whole row
-        for (int k = 0; k < rows; ++k) {
-          const int64_t e = first[i] + k * rowStep[i];
-          if (e + someOff[i] < 0) span[k].lo = last + 1;
-          if (e + allOff[i] < 0) span[k].allLo = last + 1;
-        }
-        continue;
-      }
-      const double inv = 1.0 / double(quadStep[i]), dt = -double(rowStep[i]) * inv;
-      double tSome = -double(first[i] + someOff[i]) * inv, tAll = -double(first[i] + allOff[i]) * inv;
-      const bool rising = quadStep[i] > 0;
-      for (int k = 0; k < rows; ++k, tSome += dt, tAll += dt) {
-        narrowSpan(tSome, rising, true, span[k].lo, span[k].hi);
-        narrowSpan(tAll, rising, false, span[k].allLo, span[k].allHi);
-      }
-    }
-  }
-
   // The quads whose lanes are all inside the tile in x: qx >= r.x0 and qx + 1 < r.x1.
   const int rectLo = std::max(0, (r.x0 - qx0 + 1) / 2);
   const int rectHi = r.x1 - 2 - qx0 >= 0 ? std::min(last, (r.x1 - 2 - qx0) / 2) : -1;
+  const int rows = (qy1 - qy0) / 2 + 1;
   int64_t row[3] = {first[0], first[1], first[2]};  // at the row's first quad
-  for (int k = 0; k < rows; ++k, row[0] += rowStep[0], row[1] += rowStep[1], row[2] += rowStep[2]) {
-    const Span sp = span[k];
-    if (sp.lo > sp.hi) continue;
-    const int qy = qy0 + 2 * k;
-    const bool rowInRect = qy >= r.y0 && qy + 1 < r.y1;
-    const int fullLo = rowInRect ? rectLo : last + 1, fullHi = rectHi;  // quads wholly inside the tile
-    int64_t e[3] = {row[0], row[1], row[2]};
-    if (sp.lo > 0)
-      for (int i = 0; i < 3; ++i) e[i] += sp.lo * quadStep[i];
-    for (int j = sp.lo; j <= sp.hi; ++j, e[0] += quadStep[0], e[1] += quadStep[1], e[2] += quadStep[2]) {
-      const int qx = qx0 + 2 * j;
-      unsigned mask = j >= fullLo && j <= fullHi ? 0xfu : lanesInside(r, qx, qy);
-      if (j < sp.allLo || j > sp.allHi) {  // lane l is inside where E_i + offset_i - bias_i >= 0 for all three
-        if (e[0] + someOff[0] < 0 || e[1] + someOff[1] < 0 || e[2] + someOff[2] < 0) continue;
-        unsigned covered = 0;
-        for (int l = 0; l < 4; ++l) {
-          const int64_t d = (e[0] + s.laneOffset[l][0] - t.bias[0]) | (e[1] + s.laneOffset[l][1] - t.bias[1]) |
-                            (e[2] + s.laneOffset[l][2] - t.bias[2]);
-          covered |= unsigned(d >= 0) << l;
+  // A tile's rows at a time (a rectangle taller than a tile in several goes).
+  constexpr int kRows = kTileSize / 2 + 1;
+  for (int k0 = 0; k0 < rows; k0 += kRows) {
+    const int n = std::min(kRows, rows - k0);
+    // The rows' spans first: [lo, hi] may touch all three insides, [allLo, allHi] is wholly
+    // inside them. For an edge, the crossing t = -(E + offset) / step moves by the same
+    // amount from row to row.
+    struct Span {
+      int lo, hi, allLo, allHi;
+    };
+    Span span[kRows];
+    for (int k = 0; k < n; ++k) span[k] = {0, last, spans ? 0 : last + 1, last};
+    if (spans) {
+      for (int i = 0; i < 3; ++i) {
+        const int64_t e0 = row[i];  // at row k0
+        if (quadStep[i] == 0) {  // a horizontal edge: the same for a whole row
+          for (int k = 0; k < n; ++k) {
+            const int64_t e = e0 + k * rowStep[i];
+            if (e + someOff[i] < 0) span[k].lo = last + 1;
+            if (e + allOff[i] < 0) span[k].allLo = last + 1;
+          }
+          continue;
         }
-        mask &= covered;
+        const double inv = 1.0 / double(quadStep[i]), dt = -double(rowStep[i]) * inv;
+        double tSome = -double(e0 + someOff[i]) * inv, tAll = -double(e0 + allOff[i]) * inv;
+        const bool rising = quadStep[i] > 0;
+        for (int k = 0; k < n; ++k, tSome += dt, tAll += dt) {
+          narrowSpan(tSome, rising, true, span[k].lo, span[k].hi);
+          narrowSpan(tAll, rising, false, span[k].allLo, span[k].allHi);
+        }
       }
-      if (mask) quadFn(qx, qy, e, mask);
+    }
+    for (int k = 0; k < n; ++k, row[0] += rowStep[0], row[1] += rowStep[1], row[2] += rowStep[2]) {
+      const Span sp = span[k];
+      if (sp.lo > sp.hi) continue;
+      const int qy = qy0 + 2 * (k0 + k);
+      const bool rowInRect = qy >= r.y0 && qy + 1 < r.y1;
+      const int fullLo = rowInRect ? rectLo : last + 1, fullHi = rectHi;  // quads wholly inside the tile
+      int64_t e[3] = {row[0], row[1], row[2]};
+      if (sp.lo > 0)
+        for (int i = 0; i < 3; ++i) e[i] += sp.lo * quadStep[i];
+      for (int j = sp.lo; j <= sp.hi; ++j, e[0] += quadStep[0], e[1] += quadStep[1], e[2] += quadStep[2]) {
+        const int qx = qx0 + 2 * j;
+        unsigned mask = j >= fullLo && j <= fullHi ? 0xfu : lanesInside(r, qx, qy);
+        if (j < sp.allLo || j > sp.allHi) {  // lane l is inside where E_i + offset_i - bias_i >= 0 for all three
+          if (e[0] + someOff[0] < 0 || e[1] + someOff[1] < 0 || e[2] + someOff[2] < 0) continue;
+          unsigned covered = 0;
+          for (int l = 0; l < 4; ++l) {
+            const int64_t d = (e[0] + s.laneOffset[l][0] - t.bias[0]) | (e[1] + s.laneOffset[l][1] - t.bias[1]) |
+                              (e[2] + s.laneOffset[l][2] - t.bias[2]);
+            covered |= unsigned(d >= 0) << l;
+          }
+          mask &= covered;
+        }
+        if (mask) quadFn(qx, qy, e, mask);
+      }
     }
   }
 }
