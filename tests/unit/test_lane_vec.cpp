@@ -1,6 +1,7 @@
 // The quad forms' four-lane arithmetic (texel/pipeline/lane_vec.hpp, quad_lanes.hpp) gives
 // each lane exactly what the one-lane glm code gives: the same bits for ordinary, tiny, huge,
-// zero, infinite and NaN inputs. The four-colour packRGBA8 equals the one-colour one.
+// zero and infinite inputs, and a NaN where it gives a NaN. The four-colour packRGBA8 equals
+// the one-colour one.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,7 +16,11 @@
 namespace texel {
 namespace {
 
-bool same(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+// The same bits, except that any NaN matches any NaN: IEEE 754 leaves the sign and payload
+// of an arithmetic NaN result open, and the compiler does not keep them (it may swap the
+// operands of a commutative + or *, and does so differently under the sanitizers), so only
+// NaN-ness is the one-lane code's result to reproduce.
+bool same(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b)); }
 
 // Random components, with the special values mixed in.
 float component(std::mt19937& rng) {
@@ -75,16 +80,9 @@ TEST(LaneVec, EachOperationIsGlmsOnEveryLane) {
     expectLanes(normalize(A), want, "normalize");
     for (int l = 0; l < 4; ++l) want[l] = reflect(a[l], b[l]);
     expectLanes(reflect(A, B), want, "reflect");
-    const mat3 m(a[0], b[1], vec3(s[2], s[3], component(rng)));
-    // (A NaN's sign and payload are not kept by the compiler across the product's
-    // commutative multiplications, so here any NaN stands for any other.)
-    const Vec3x4 MA = m * A;
-    for (int l = 0; l < 4; ++l)
-      for (int c = 0; c < 3; ++c) {
-        const float got = MA.lane(l)[c], expect = (m * a[l])[c];
-        ASSERT_TRUE(same(got, expect) || (std::isnan(got) && std::isnan(expect)))
-            << "mat3 * lane " << l << " component " << c << ": " << got << " vs " << expect;
-      }
+    const mat3 m(a[0], b[1], vec3(s[2], s[3], s[0]));
+    for (int l = 0; l < 4; ++l) want[l] = m * a[l];
+    expectLanes(m * A, want, "mat3 *");
     for (int l = 0; l < 4; ++l) want[l] = s[l] > 0.0f ? a[l] : b[l];
     expectLanes(select(S > Lanes4::splat(0.0f), A, B), want, "select");
     for (int l = 0; l < 4; ++l) wantF[l] = std::max(s[l], a[l].x);
