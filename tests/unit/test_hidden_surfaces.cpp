@@ -16,6 +16,7 @@
 #include "test_raster_helpers.hpp"
 #include "texel/error.hpp"
 #include "texel/geometry/parametric.hpp"
+#include "test_pictures.hpp"
 #include "texel/pipeline/draw.hpp"
 #include "texel/scene/camera.hpp"
 #include "texel/shading/basic.hpp"
@@ -64,27 +65,9 @@ static_assert(HiddenSurfaceRemovable<shaders::Phong>);
 
 constexpr int kW = 150, kH = 91;  // 3 x 2 tiles, the last ones partial; odd height
 
-struct Picture {
-  std::vector<uint32_t> color;
-  std::vector<float> depth;
-};
-
-Picture pictureOf(const Framebuffer& fb) {
-  Picture p;
-  for (int y = 0; y < fb.height(); ++y)
-    for (int x = 0; x < fb.width(); ++x) {
-      p.color.push_back(fb.color(x, y));
-      p.depth.push_back(fb.depth(x, y));
-    }
-  return p;
-}
-
-size_t differing(const Picture& a, const Picture& b) {
-  size_t n = 0;
-  for (size_t i = 0; i < a.color.size(); ++i)
-    n += a.color[i] != b.color[i] || std::memcmp(&a.depth[i], &b.depth[i], sizeof(float)) != 0;
-  return n;
-}
+using test::differing;
+using test::Picture;
+using test::pictureOf;
 
 // Random triangles stacked many deep over the framebuffer, each at its own depth with a
 // depth slope, plus exact repeats of some of them with other attributes (equal depths: the

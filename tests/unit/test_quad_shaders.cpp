@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "texel/geometry/parametric.hpp"
+#include "test_pictures.hpp"
 #include "texel/pipeline/draw.hpp"
 #include "texel/scene/camera.hpp"
 #include "texel/shading/basic.hpp"
@@ -43,28 +44,9 @@ Texture2D noiseTexture(int w, int h, unsigned seed) {
   return tex;
 }
 
-struct Picture {
-  std::vector<uint32_t> color;
-  std::vector<float> depth;
-};
-
-Picture pictureOf(const Framebuffer& fb) {
-  Picture p;
-  for (int y = 0; y < fb.height(); ++y)
-    for (int x = 0; x < fb.width(); ++x) {
-      p.color.push_back(fb.color(x, y));
-      p.depth.push_back(fb.depth(x, y));
-    }
-  return p;
-}
-
-// Counts the pixels whose colour or depth bits differ.
-size_t differing(const Picture& a, const Picture& b) {
-  size_t n = 0;
-  for (size_t i = 0; i < a.color.size(); ++i)
-    n += a.color[i] != b.color[i] || std::memcmp(&a.depth[i], &b.depth[i], sizeof(float)) != 0;
-  return n;
-}
+using test::differing;
+using test::Picture;
+using test::pictureOf;
 
 // A sphere of 24 x 12 quads seen obliquely, at 97 x 61 pixels (partial tiles, an odd border).
 struct SphereDraw {
