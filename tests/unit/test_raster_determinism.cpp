@@ -123,7 +123,10 @@ TEST(Determinism, AnyThreadCountGivesBitIdenticalBuffers) {
 }
 
 TEST(Determinism, ReusedContextAndRepeatedFramesAreIdentical) {
-  const Scene a = randomScene(5, 800), b = randomScene(6, 1200);
+  // A draw keeps its working buffers in the context (shaded vertices, set-up triangles, each
+  // chunk's bins): a's 5000 triangles are three chunks of primitives, b's 1200 one, and the
+  // framebuffers have different tile counts.
+  const Scene a = randomScene(5, 5000), b = randomScene(6, 1200);
   Context ctx(4);
   const Frame fa = render(ctx, a, 200, 150);
   const Frame fb = render(ctx, b, 333, 77);  // different bin layout in between
@@ -131,6 +134,44 @@ TEST(Determinism, ReusedContextAndRepeatedFramesAreIdentical) {
   EXPECT_TRUE(identical(render(ctx, b, 333, 77), fb));
   Context fresh(2);
   EXPECT_TRUE(identical(render(fresh, b, 333, 77), fb));
+  Context freshA(3);
+  EXPECT_TRUE(identical(render(freshA, a, 200, 150), fa));
+}
+
+// Submission order across the chunks of primitives that a draw assembles and bins in
+// parallel: one draw of 7000 blended triangles (four chunks of 2048 primitives) gives the
+// buffers of the same triangles drawn by seven draws of 1000 in turn, which are in order by
+// definition.
+TEST(Determinism, OneDrawOfManyChunksEqualsItsPiecesDrawnInTurn) {
+  const int W = 190, H = 130;
+  const Scene sc = randomScene(9, 7000);
+  VertexArray va;
+  va.setAttrib<vec4>(0, sc.pos, 4);
+  va.setAttrib<vec4>(1, sc.color, 4);
+  va.setAttrib<vec4>(2, sc.uv, 4);
+  va.setAttrib<vec4>(3, sc.size, 4);
+  DrawState st;
+  st.depth.test = true;
+  st.depth.func = DepthFunc::LEqual;
+  st.blend = BlendState::alpha();
+  auto frameOf = [&](Context& ctx, size_t trianglesPerDraw) {
+    Framebuffer fb(W, H);
+    fb.clearColor(vec4(0.1f, 0.2f, 0.3f, 1));
+    fb.clearDepth(1.0f);
+    for (size_t first = 0; first < sc.pos.size(); first += 3 * trianglesPerDraw)
+      draw<Busy>(ctx, fb, st, va, {}, DrawCall::arrays(first, std::min(3 * trianglesPerDraw, sc.pos.size() - first)));
+    Frame f;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        f.color.push_back(fb.color(x, y));
+        f.depth.push_back(fb.depth(x, y));
+      }
+    return f;
+  };
+  Context serial(1), parallel(2);
+  const Frame pieces = frameOf(serial, 1000);
+  EXPECT_TRUE(identical(frameOf(serial, 7000), pieces));
+  EXPECT_TRUE(identical(frameOf(parallel, 7000), pieces));
 }
 
 }  // namespace

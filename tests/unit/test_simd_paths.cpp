@@ -56,6 +56,9 @@ TEST(SimdPaths, BenchScenesAreBitIdenticalOnEveryLevel) {
 
 bool sameBits(vec4 a, vec4 b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+// What a lane that does not run must still hold after a quad lookup.
+const vec4 kUnwritten(-7.0f, 3.5f, -0.0f, 1e30f);
+
 // A small mipmapped texture with texels of every value, in the given format.
 Texture2D randomTexture(std::mt19937& rng, int w, int h, InternalFormat format) {
   std::uniform_real_distribution<float> c(0.0f, 1.0f);
@@ -111,13 +114,17 @@ TEST(SimdPaths, QuadLookupsEqualEachLanesTextureGrad) {
           // Lanes in reading order: 0 top-left, 1 top-right, 2 bottom-left, 3 bottom-right.
           const vec2 c[4] = {at, at + dx, at - dy, at + dx - dy + vec2(tiny(rng), tiny(rng))};
           const float bias = trial % 3 == 0 ? 0.0f : spread(rng) * 5.0f;
+          // All four lanes on even trials, each mask of running lanes in turn on odd ones.
+          const unsigned lanes = trial % 2 == 0 ? 0xfu : 1u + unsigned(trial / 2) % 15u;
           vec4 out[4];
-          textureQuad(tex, s, c, bias, out);
+          for (vec4& o : out) o = kUnwritten;
+          textureQuad(tex, s, c, bias, out, lanes);
           for (int k = 0; k < 4; ++k) {
-            const vec4 expected = textureGrad(tex, s, c[k], c[1] - c[0], c[0] - c[2], bias);
+            const vec4 expected = lanes & (1u << k) ? textureGrad(tex, s, c[k], c[1] - c[0], c[0] - c[2], bias)
+                                                    : kUnwritten;  // only the running lanes are written
             ASSERT_TRUE(sameBits(out[k], expected))
-                << simd::name(level) << " lane " << k << " format " << formatInfo(tex.format()).name << " trial "
-                << trial;
+                << simd::name(level) << " lane " << k << " of lanes " << lanes << " format "
+                << formatInfo(tex.format()).name << " trial " << trial;
           }
         }
   }
@@ -212,12 +219,14 @@ TEST(SimdPaths, CubeQuadLookupsEqualEachLanesTextureGrad) {
           const vec3 dx = step(), dy = step();
           const vec3 r[4] = {at, at + dx, at - dy, at + dx - dy + vec3(tiny(rng))};
           const float bias = trial % 4 == 0 ? 0.0f : spread(rng) * 4.0f;
-          const unsigned lanes = trial % 7 == 3 ? 0x5u : 0xfu;
+          const unsigned lanes = trial % 2 == 0 ? 0xfu : 1u + unsigned(trial / 2) % 15u;
           vec4 out[4];
+          for (vec4& o : out) o = kUnwritten;
           textureQuad(tex, s, r, bias, out, lanes);
           for (int k = 0; k < 4; ++k) {
-            if (!(lanes & (1u << k))) continue;
-            ASSERT_TRUE(sameBits(out[k], textureGrad(tex, s, r[k], r[1] - r[0], r[0] - r[2], bias)))
+            const vec4 expected =
+                lanes & (1u << k) ? textureGrad(tex, s, r[k], r[1] - r[0], r[0] - r[2], bias) : kUnwritten;
+            ASSERT_TRUE(sameBits(out[k], expected))
                 << simd::name(level) << " lane " << k << " format " << formatInfo(tex.format()).name << " min filter "
                 << int(s.minFilter) << " seamless " << s.cubeMapSeamless << " trial " << trial;
           }

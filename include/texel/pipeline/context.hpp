@@ -1,9 +1,12 @@
 // texel/pipeline/context.hpp — what persists between draw calls: the worker threads, the
-// per-tile bins (kept to avoid allocating them again for every draw) and the choice of
-// hidden-surface removal.
+// per-tile bins and the draws' other working buffers (kept so that a draw does not allocate
+// them again), and the choice of hidden-surface removal.
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <typeindex>
+#include <unordered_map>
 #include <vector>
 
 #include "texel/pipeline/thread_pool.hpp"
@@ -40,14 +43,30 @@ class Context {
 
   // Bins of set-up primitive indices, one per tile (resized by each draw).
   std::vector<std::vector<uint32_t>>& bins() { return bins_; }
-  // Per tile, the pixel area its bin's triangles are estimated to cover (draw.hpp).
-  std::vector<float>& binCoverage() { return binCoverage_; }
+  // A working buffer of the draws, one for each pair of element type and Tag, kept from one
+  // draw to the next with its contents and capacity: a frame's draws then take their shaded
+  // vertices and set-up triangles (megabytes for a large mesh) from memory already mapped,
+  // rather than have the system map and zero it anew for every draw.
+  template <class T, class Tag = T>
+  std::vector<T>& scratch() {
+    std::unique_ptr<ScratchBuffer>& slot = scratch_[std::type_index(typeid(Scratch<T, Tag>))];
+    if (!slot) slot = std::make_unique<Scratch<T, Tag>>();
+    return static_cast<Scratch<T, Tag>&>(*slot).items;
+  }
 
  private:
+  struct ScratchBuffer {
+    virtual ~ScratchBuffer() = default;
+  };
+  template <class T, class Tag>
+  struct Scratch final : ScratchBuffer {
+    std::vector<T> items;
+  };
+
   ThreadPool pool_;
   HiddenSurfaces hiddenSurfaces_;
   std::vector<std::vector<uint32_t>> bins_;
-  std::vector<float> binCoverage_;
+  std::unordered_map<std::type_index, std::unique_ptr<ScratchBuffer>> scratch_;
 };
 
 }  // namespace texel

@@ -70,6 +70,12 @@ inline constexpr size_t kPositionFloats = 4;
 inline constexpr size_t kPointSizeFloat = 4;
 inline constexpr size_t kVaryingsOffset = 5;
 
+// Tags of the draws' working buffers (Context::scratch): the shaded vertices, and per chunk of
+// primitives its bins and its estimate of the area covered in each tile.
+struct ShadedVertices {};
+struct ChunkBins {};
+struct ChunkCoverage {};
+
 // A shaded vertex's clip outcode and, when that is 0, its window coordinates.
 struct WindowCoords {
   float x = 0, y = 0, z = 0, invW = 0;
@@ -155,12 +161,15 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   const clip::Planes planes = clip::Planes::forViewport(vpRect.width, vpRect.height);
 
   // --- Vertex shader over every vertex in [lo, hi), in parallel chunks. ---
+  // Every float of `shaded` and every entry of `windowed` in use is written here.
   const size_t vertexCount = hi - lo;
-  std::vector<float> shaded(vertexCount * S);
+  std::vector<float>& shaded = ctx.scratch<float, detail::ShadedVertices>();
+  shaded.resize(vertexCount * S);
   // For triangles, each vertex's outcode and (inside the clip volume) window coordinates
   // once, not once per triangle that shares it.
   const bool triangles = st.primitive == Primitive::Triangles;
-  std::vector<detail::WindowCoords> windowed(triangles ? vertexCount : 0);
+  std::vector<detail::WindowCoords>& windowed = ctx.scratch<detail::WindowCoords>();
+  windowed.resize(triangles ? vertexCount : 0);
   constexpr size_t kChunk = 1024;
   ctx.pool().parallelFor((vertexCount + kChunk - 1) / kChunk, [&](size_t chunk) {
     VertexIn in;
@@ -192,7 +201,9 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   const size_t verticesPerPrimitive = st.primitive == Primitive::Triangles ? 3 : st.primitive == Primitive::Lines ? 2 : 1;
   const size_t primitives = call.count / verticesPerPrimitive;
   const size_t chunks = (primitives + kPrimitiveChunk - 1) / kPrimitiveChunk;
-  std::vector<std::vector<setup::Triangle<N>>> parts(chunks);
+  std::vector<std::vector<setup::Triangle<N>>>& parts = ctx.scratch<std::vector<setup::Triangle<N>>>();
+  if (parts.size() < chunks) parts.resize(chunks);  // parts past `chunks` are left as they are, unused
+  for (size_t c = 0; c < chunks; ++c) parts[c].clear();
   auto finite = [](const float* p) {
     return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) && std::isfinite(p[3]);
   };
@@ -308,6 +319,20 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
       for (size_t k = first; k < tris.size(); ++k) tris[k].frontFacing = true;  // lines face the viewer
     }
   };
+  // --- Binning, in the same tasks: each triangle's bounding box onto the tiles it touches. ---
+  // Chunk c bins its own triangles in its own bins, in its order; a tile then reads the
+  // chunks' bins in chunk order, which is the submission order. Where hidden-surface removal
+  // may apply, each chunk also estimates the area its triangles cover in each tile
+  // (hidden_surface.hpp), and a tile adds the chunks' estimates in chunk order.
+  const HiddenSurfaces hiddenSurfaces =
+      HiddenSurfaceRemovable<Shader> && !st.blend.enabled ? ctx.hiddenSurfaces() : HiddenSurfaces::Off;
+  const bool estimate = hiddenSurfaces == HiddenSurfaces::Auto;
+  const int tilesX = (fb.width() + kTileSize - 1) / kTileSize, tilesY = (fb.height() + kTileSize - 1) / kTileSize;
+  const size_t tiles = size_t(tilesX) * size_t(tilesY);
+  auto& chunkBins = ctx.scratch<std::vector<std::vector<uint32_t>>, detail::ChunkBins>();
+  auto& chunkCoverage = ctx.scratch<std::vector<float>, detail::ChunkCoverage>();
+  if (chunkBins.size() < chunks) chunkBins.resize(chunks);
+  if (estimate && chunkCoverage.size() < chunks) chunkCoverage.resize(chunks);
   ctx.pool().parallelFor(chunks, [&](size_t c) {
     const size_t first = c * kPrimitiveChunk, last = std::min(primitives, first + kPrimitiveChunk);
     std::vector<setup::Triangle<N>>& tris = parts[c];
@@ -318,44 +343,41 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
       assemblePoints(first, last, tris);
     else
       assembleLines(first, last, tris);
-  });
-
-  // --- Binning: each triangle's bounding box onto the tiles it touches, in submission order. ---
-  // Where hidden-surface removal may apply, each tile also gets an estimate of the area its
-  // triangles cover (hidden_surface.hpp).
-  const HiddenSurfaces hiddenSurfaces =
-      HiddenSurfaceRemovable<Shader> && !st.blend.enabled ? ctx.hiddenSurfaces() : HiddenSurfaces::Off;
-  const bool estimate = hiddenSurfaces == HiddenSurfaces::Auto;
-  const int tilesX = (fb.width() + kTileSize - 1) / kTileSize, tilesY = (fb.height() + kTileSize - 1) / kTileSize;
-  auto& bins = ctx.bins();
-  bins.resize(size_t(tilesX) * size_t(tilesY));
-  for (auto& bin : bins) bin.clear();
-  auto& coverage = ctx.binCoverage();
-  if (estimate) coverage.assign(bins.size(), 0.0f);
-  bool any = false;
-  for (size_t c = 0; c < chunks; ++c)
-    for (size_t i = 0; i < parts[c].size(); ++i) {
-      const setup::Triangle<N>& t = parts[c][i];
-      any = true;
+    std::vector<std::vector<uint32_t>>& bins = chunkBins[c];
+    bins.resize(tiles);
+    for (auto& bin : bins) bin.clear();
+    if (estimate) chunkCoverage[c].assign(tiles, 0.0f);
+    for (size_t i = 0; i < tris.size(); ++i) {
+      const setup::Triangle<N>& t = tris[i];
       for (int ty = t.minY / kTileSize; ty <= t.maxY / kTileSize; ++ty)
         for (int tx = t.minX / kTileSize; tx <= t.maxX / kTileSize; ++tx)
           bins[size_t(ty) * size_t(tilesX) + size_t(tx)].push_back(uint32_t(c << 16 | i));
-      if (estimate) raster::addCoverage(t, tilesX, rx0, ry0, rx1, ry1, coverage);
+      if (estimate) raster::addCoverage(t, tilesX, rx0, ry0, rx1, ry1, chunkCoverage[c]);
     }
-  if (!any) return;
+  });
+  if (std::all_of(parts.begin(), parts.begin() + ptrdiff_t(chunks), [](const auto& p) { return p.empty(); })) return;
 
   // --- Rasterization: a tile per task; within a tile, triangles in submission order. ---
   raster::ResolveChoice choice(hiddenSurfaces);
   auto triangleOf = [&](uint32_t name) -> const setup::Triangle<N>& { return parts[name >> 16][name & 0xffffu]; };
-  ctx.pool().parallelFor(bins.size(), [&](size_t tile) {
-    const auto& bin = bins[tile];
+  auto& bins = ctx.bins();
+  bins.resize(tiles);
+  ctx.pool().parallelFor(tiles, [&](size_t tile) {
+    std::vector<uint32_t>& bin = bins[tile];
+    bin.clear();
+    float coverage = 0.0f;
+    for (size_t c = 0; c < chunks; ++c) {
+      const std::vector<uint32_t>& part = chunkBins[c][tile];
+      bin.insert(bin.end(), part.begin(), part.end());
+      if (estimate) coverage += chunkCoverage[c][tile];
+    }
     if (bin.empty()) return;
     const int tx = int(tile % size_t(tilesX)), ty = int(tile / size_t(tilesX));
     const raster::TileRect r{std::max(rx0, tx * kTileSize), std::max(ry0, ty * kTileSize),
                              std::min(rx1, (tx + 1) * kTileSize), std::min(ry1, (ty + 1) * kTileSize)};
     if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
     if constexpr (HiddenSurfaceRemovable<Shader>) {
-      if (choice.resolve(estimate ? coverage[tile] : 0.0f, float((r.x1 - r.x0) * (r.y1 - r.y0)))) {
+      if (choice.resolve(coverage, float((r.x1 - r.x0) * (r.y1 - r.y0)))) {
         choice.record(raster::rasterizeTileResolved<Shader, N>(bin, triangleOf, r, st, uniforms, fb));
         return;
       }
