@@ -272,6 +272,7 @@ int renderSceneFile(const RenderArgs& a) {
     const auto t0 = Clock::now();
     renderScene(ctx, fb, scene, t);
     const double ms = msSince(t0);
+    ctx.releaseBuffers();  // the draws' working memory, before the encoder takes its own
     writePng(a.output, fb.toImage());
     if (!a.quiet)
       std::fprintf(stderr, "texel: wrote %s (%dx%d, %zu objects, t = %g, %.1f ms to render on %d threads)\n",
@@ -341,6 +342,7 @@ int runRender(const RenderArgs& a) {
   if (bench && !a.texture.empty()) throw Error("--texture: builtin:" + a.input.substr(8) + " makes its own textures");
   if (!bench && !a.environment.empty()) throw Error("--environment: only builtin:envmap uses an environment map");
   const Rendered r = bench ? renderBenchScene(a.input.substr(8), o, a.environment, ctx) : renderModelInput(a, o, ctx);
+  ctx.releaseBuffers();  // the draws' working memory, before the encoder takes its own
   writePng(a.output, r.fb.toImage());
   if (!a.quiet) {
     for (const std::string& note : r.notes) std::fprintf(stderr, "texel: %s\n", note.c_str());

@@ -47,11 +47,17 @@ class Context {
   // draw to the next with its contents and capacity: a frame's draws then take their shaded
   // vertices and set-up triangles (megabytes for a large mesh) from memory already mapped,
   // rather than have the system map and zero it anew for every draw.
+  // releaseBuffers() frees them all, and the bins (a program that draws one frame and then
+  // goes on to other work, as `texel render` writing its PNG, gives the memory back).
   template <class T, class Tag = T>
   std::vector<T>& scratch() {
     std::unique_ptr<ScratchBuffer>& slot = scratch_[std::type_index(typeid(Scratch<T, Tag>))];
     if (!slot) slot = std::make_unique<Scratch<T, Tag>>();
     return static_cast<Scratch<T, Tag>&>(*slot).items;
+  }
+  void releaseBuffers() {
+    scratch_.clear();
+    bins_ = {};
   }
 
  private:
