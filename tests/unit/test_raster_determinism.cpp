@@ -136,6 +136,8 @@ TEST(Determinism, ReusedContextAndRepeatedFramesAreIdentical) {
   EXPECT_TRUE(identical(render(fresh, b, 333, 77), fb));
   Context freshA(3);
   EXPECT_TRUE(identical(render(freshA, a, 200, 150), fa));
+  ctx.releaseBuffers();  // and drawing goes on as before once they are freed
+  EXPECT_TRUE(identical(render(ctx, a, 200, 150), fa));
 }
 
 // Submission order across the chunks of primitives that a draw assembles and bins in
