@@ -10,6 +10,9 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "texel/pipeline/fragment.hpp"
 #include "texel/pipeline/framebuffer.hpp"
@@ -345,6 +348,37 @@ inline void narrowSpan(double t, bool rising, bool widen, int& lo, int& hi) {
     hi = std::min(hi, widen ? below + 1 : below - 1);
 }
 
+// The lanes of a quad inside all three edges, bit l for lane l: those where every
+// E_i + laneOffset[l][i] - bias_i >= 0, given the edge functions e at lane 2. A lane is
+// inside when the OR of its three values has its sign bit clear.
+struct LaneCoverage {
+  alignas(16) int64_t offset[3][4];  // [edge][lane]: laneOffset[lane][edge] - bias[edge]
+
+  template <int N>
+  LaneCoverage(const setup::Triangle<N>& t, const EdgeSteps& s) {
+    for (int i = 0; i < 3; ++i)
+      for (int l = 0; l < 4; ++l) offset[i][l] = s.laneOffset[l][i] - t.bias[size_t(i)];
+  }
+  unsigned of(const int64_t e[3]) const {
+#if defined(__SSE2__)  // two lanes to a register: 64-bit adds and ORs, the sign bits by movmskpd
+    __m128i low = _mm_setzero_si128(), high = _mm_setzero_si128();
+    for (int i = 0; i < 3; ++i) {
+      const __m128i ei = _mm_set1_epi64x(e[i]);
+      low = _mm_or_si128(low, _mm_add_epi64(ei, _mm_load_si128(reinterpret_cast<const __m128i*>(offset[i]))));
+      high = _mm_or_si128(high, _mm_add_epi64(ei, _mm_load_si128(reinterpret_cast<const __m128i*>(offset[i] + 2))));
+    }
+    const unsigned outside = unsigned(_mm_movemask_pd(_mm_castsi128_pd(low))) |
+                             unsigned(_mm_movemask_pd(_mm_castsi128_pd(high))) << 2;
+    return ~outside & 0xfu;
+#else
+    unsigned covered = 0;
+    for (int l = 0; l < 4; ++l)
+      covered |= unsigned(((e[0] + offset[0][l]) | (e[1] + offset[1][l]) | (e[2] + offset[2][l])) >= 0) << l;
+    return covered;
+#endif
+  }
+};
+
 // Walks the triangle over the tile a quad row at a time and calls quadFn(qx, qy, e, mask)
 // for every quad with a covered lane inside the tile (mask: those lanes; e: the edge functions
 // at lane 2). Where a row is wide enough to pay for it, only the span of quads that can touch
@@ -372,6 +406,8 @@ void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const T
     someOff[i] = std::max({s.laneOffset[0][i], s.laneOffset[1][i], s.laneOffset[2][i], s.laneOffset[3][i]}) - t.bias[size_t(i)];
     allOff[i] = std::min({s.laneOffset[0][i], s.laneOffset[1][i], s.laneOffset[2][i], s.laneOffset[3][i]}) - t.bias[size_t(i)];
   }
+
+  const LaneCoverage coverage(t, s);
 
   // The quads whose lanes are all inside the tile in x: qx >= r.x0 and qx + 1 < r.x1.
   const int rectLo = std::max(0, (r.x0 - qx0 + 1) / 2);
@@ -424,13 +460,7 @@ void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const T
         unsigned mask = j >= fullLo && j <= fullHi ? 0xfu : lanesInside(r, qx, qy);
         if (j < sp.allLo || j > sp.allHi) {  // lane l is inside where E_i + offset_i - bias_i >= 0 for all three
           if (e[0] + someOff[0] < 0 || e[1] + someOff[1] < 0 || e[2] + someOff[2] < 0) continue;
-          unsigned covered = 0;
-          for (int l = 0; l < 4; ++l) {
-            const int64_t d = (e[0] + s.laneOffset[l][0] - t.bias[0]) | (e[1] + s.laneOffset[l][1] - t.bias[1]) |
-                              (e[2] + s.laneOffset[l][2] - t.bias[2]);
-            covered |= unsigned(d >= 0) << l;
-          }
-          mask &= covered;
+          mask &= coverage.of(e);
         }
         if (mask) quadFn(qx, qy, e, mask);
       }
