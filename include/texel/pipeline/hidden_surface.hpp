@@ -21,8 +21,12 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "texel/pipeline/context.hpp"
 #include "texel/pipeline/rasterizer.hpp"
@@ -113,6 +117,26 @@ struct TileOwners {
   uint32_t& at(int x, int y) { return owner[(y - y0) * kSide + (x - x0)]; }
 };
 
+// A quad's four owners (TileOwners), and which lanes a given triangle owns: bit l where
+// id[l] == k (SSE2: the four compared at once).
+struct QuadOwners {
+#if defined(__SSE2__)
+  __m128i ids;
+  explicit QuadOwners(const uint32_t id[4]) : ids(_mm_loadu_si128(reinterpret_cast<const __m128i*>(id))) {}
+  unsigned lanesOf(uint32_t k) const {
+    return unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(ids, _mm_set1_epi32(int(k))))));
+  }
+#else
+  uint32_t ids[4];
+  explicit QuadOwners(const uint32_t id[4]) { std::memcpy(ids, id, sizeof ids); }
+  unsigned lanesOf(uint32_t k) const {
+    unsigned lanes = 0;
+    for (int l = 0; l < 4; ++l) lanes |= unsigned(ids[l] == k) << l;
+    return lanes;
+  }
+#endif
+};
+
 // What a tile's hidden-surface removal saved: the quads the forward path would have shaded
 // (a triangle's quad with a lane past the depth test at its turn) and the quads shaded.
 struct ResolveCounts {
@@ -170,14 +194,18 @@ ResolveCounts rasterizeTileResolved(std::span<const uint32_t> bin, TriangleOf&& 
     for (int qx = owners.x0; qx < r.x1; qx += 2) {
       const unsigned inside = lanesInside(r, qx, qy);
       uint32_t id[4];
-      for (int l = 0; l < 4; ++l)
-        id[l] = inside & (1u << l) ? owners.at(qx + kLaneDX[l], qy + kLaneDY[l]) : TileOwners::kNone;
-      unsigned pending = 0;
-      for (int l = 0; l < 4; ++l) pending |= unsigned(id[l] != TileOwners::kNone) << l;
+      if (inside == 0xfu) {  // lanes 0, 1: the top row; 2, 3: the bottom row
+        std::memcpy(id, &owners.at(qx, qy + 1), 2 * sizeof(uint32_t));
+        std::memcpy(id + 2, &owners.at(qx, qy), 2 * sizeof(uint32_t));
+      } else {
+        for (int l = 0; l < 4; ++l)
+          id[l] = inside & (1u << l) ? owners.at(qx + kLaneDX[l], qy + kLaneDY[l]) : TileOwners::kNone;
+      }
+      const QuadOwners quadOwners(id);
+      unsigned pending = ~quadOwners.lanesOf(TileOwners::kNone) & 0xfu;
       while (pending) {
         const uint32_t k = id[__builtin_ctz(pending)];
-        unsigned lanes = 0;
-        for (int l = 0; l < 4; ++l) lanes |= unsigned(id[l] == k) << l;
+        const unsigned lanes = quadOwners.lanesOf(k);
         pending &= ~lanes;
         const setup::Triangle<N>& t = triangleOf(bin[k]);
         Owner& o = cache[k];
