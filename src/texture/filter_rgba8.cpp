@@ -106,14 +106,15 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) void bilinearQuadRgba8Avx51
   const __m128 na = _mm_sub_ps(one, a), nb = _mm_sub_ps(one, b);                                              \
   const __m128 w00 = _mm_mul_ps(na, nb), w10 = _mm_mul_ps(a, nb), w01 = _mm_mul_ps(na, b), w11 = _mm_mul_ps(a, b); \
   const __m128 k = _mm_set1_ps(1.0f / 255.0f);                                                                \
-  const __m128i byte = _mm_set1_epi32(0xff);                                                                  \
+  /* channel i: byte i of each dword to its byte 0 and zeros above (indices -128 + i pick 0) */                \
+  const __m128i firstBytes = _mm_setr_epi32(int(0x80808000u), int(0x80808004u), int(0x80808008u), int(0x8080800cu)); \
   __m128 ch[4];                                                                                               \
   for (int i = 0; i < C; ++i) {                                                                               \
-    const __m128i shift = _mm_cvtsi32_si128(8 * i);                                                           \
-    const __m128 d00 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srl_epi32(t00, shift), byte)), k);        \
-    const __m128 d10 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srl_epi32(t10, shift), byte)), k);        \
-    const __m128 d01 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srl_epi32(t01, shift), byte)), k);        \
-    const __m128 d11 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srl_epi32(t11, shift), byte)), k);        \
+    const __m128i pick = _mm_add_epi8(firstBytes, _mm_set1_epi8(char(i)));                                     \
+    const __m128 d00 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_shuffle_epi8(t00, pick)), k);                            \
+    const __m128 d10 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_shuffle_epi8(t10, pick)), k);                            \
+    const __m128 d01 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_shuffle_epi8(t01, pick)), k);                            \
+    const __m128 d11 = _mm_mul_ps(_mm_cvtepi32_ps(_mm_shuffle_epi8(t11, pick)), k);                            \
     __m128 sum = _mm_mul_ps(w00, d00);                                                                        \
     sum = _mm_add_ps(sum, _mm_mul_ps(w10, d10));                                                              \
     sum = _mm_add_ps(sum, _mm_mul_ps(w01, d01));                                                              \
@@ -172,14 +173,16 @@ bool bilinearQuadRepeatPow2Avx512(const uint32_t* texels, int width, int height,
   const __m256 w00 = _mm256_mul_ps(na, nb), w10 = _mm256_mul_ps(a, nb), w01 = _mm256_mul_ps(na, b);            \
   const __m256 w11 = _mm256_mul_ps(a, b);                                                                     \
   const __m256 k = _mm256_set1_ps(1.0f / 255.0f);                                                             \
-  const __m256i byte = _mm256_set1_epi32(0xff);                                                               \
+  /* channel i: byte i of each dword to its byte 0 and zeros above (indices -128 + i pick 0) */                \
+  const __m256i firstBytes = _mm256_setr_epi32(int(0x80808000u), int(0x80808004u), int(0x80808008u), int(0x8080800cu), \
+                                                int(0x80808000u), int(0x80808004u), int(0x80808008u), int(0x8080800cu)); \
   __m128 ch[4];                                                                                               \
   for (int i = 0; i < C; ++i) {                                                                               \
-    const __m128i shift = _mm_cvtsi32_si128(8 * i);                                                           \
-    const __m256 d00 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t00, shift), byte)), k); \
-    const __m256 d10 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t10, shift), byte)), k); \
-    const __m256 d01 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t01, shift), byte)), k); \
-    const __m256 d11 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srl_epi32(t11, shift), byte)), k); \
+    const __m256i pick = _mm256_add_epi8(firstBytes, _mm256_set1_epi8(char(i)));                               \
+    const __m256 d00 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_shuffle_epi8(t00, pick)), k);                   \
+    const __m256 d10 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_shuffle_epi8(t10, pick)), k);                   \
+    const __m256 d01 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_shuffle_epi8(t01, pick)), k);                   \
+    const __m256 d11 = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_shuffle_epi8(t11, pick)), k);                   \
     __m256 sum = _mm256_mul_ps(w00, d00);                                                                     \
     sum = _mm256_add_ps(sum, _mm256_mul_ps(w10, d10));                                                        \
     sum = _mm256_add_ps(sum, _mm256_mul_ps(w01, d01));                                                        \
