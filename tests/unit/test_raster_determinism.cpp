@@ -57,19 +57,46 @@ struct Frame {
   std::vector<float> depth;
 };
 
-Frame render(Context& ctx, const Scene& sc, int W, int H) {
-  Framebuffer fb(W, H);
-  fb.clearColor(vec4(0.1f, 0.2f, 0.3f, 1));
-  fb.clearDepth(1.0f);
+// The scene's attributes: position, colour, texture coordinate, point size.
+VertexArray vertexArrayOf(const Scene& sc) {
   VertexArray va;
   va.setAttrib<vec4>(0, sc.pos, 4);
   va.setAttrib<vec4>(1, sc.color, 4);
   va.setAttrib<vec4>(2, sc.uv, 4);
   va.setAttrib<vec4>(3, sc.size, 4);
+  return va;
+}
+
+Framebuffer clearedFramebuffer(int W, int H) {
+  Framebuffer fb(W, H);
+  fb.clearColor(vec4(0.1f, 0.2f, 0.3f, 1));
+  fb.clearDepth(1.0f);
+  return fb;
+}
+
+// Depth-tested (less or equal) and alpha-blended: the order of the triangles shows.
+DrawState blendedState() {
   DrawState st;
   st.depth.test = true;
   st.depth.func = DepthFunc::LEqual;
   st.blend = BlendState::alpha();
+  return st;
+}
+
+Frame frameOf(const Framebuffer& fb) {
+  Frame f;
+  for (int y = 0; y < fb.height(); ++y)
+    for (int x = 0; x < fb.width(); ++x) {
+      f.color.push_back(fb.color(x, y));
+      f.depth.push_back(fb.depth(x, y));
+    }
+  return f;
+}
+
+Frame render(Context& ctx, const Scene& sc, int W, int H) {
+  Framebuffer fb = clearedFramebuffer(W, H);
+  const VertexArray va = vertexArrayOf(sc);
+  DrawState st = blendedState();
   draw<Busy>(ctx, fb, st, va, {}, DrawCall::arrays(0, sc.pos.size()));
   // Depth writes off, culling, a scissor and a viewport: the same again on top.
   st.depth.write = false;
@@ -85,13 +112,7 @@ Frame render(Context& ctx, const Scene& sc, int W, int H) {
   st.primitive = Primitive::Lines;
   st.lineWidth = 2.0f;
   draw<Busy>(ctx, fb, st, va, {}, DrawCall::arrays(300, 300));
-  Frame f;
-  for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      f.color.push_back(fb.color(x, y));
-      f.depth.push_back(fb.depth(x, y));
-    }
-  return f;
+  return frameOf(fb);
 }
 
 ::testing::AssertionResult identical(const Frame& a, const Frame& b) {
@@ -147,33 +168,18 @@ TEST(Determinism, ReusedContextAndRepeatedFramesAreIdentical) {
 TEST(Determinism, OneDrawOfManyChunksEqualsItsPiecesDrawnInTurn) {
   const int W = 190, H = 130;
   const Scene sc = randomScene(9, 7000);
-  VertexArray va;
-  va.setAttrib<vec4>(0, sc.pos, 4);
-  va.setAttrib<vec4>(1, sc.color, 4);
-  va.setAttrib<vec4>(2, sc.uv, 4);
-  va.setAttrib<vec4>(3, sc.size, 4);
-  DrawState st;
-  st.depth.test = true;
-  st.depth.func = DepthFunc::LEqual;
-  st.blend = BlendState::alpha();
-  auto frameOf = [&](Context& ctx, size_t trianglesPerDraw) {
-    Framebuffer fb(W, H);
-    fb.clearColor(vec4(0.1f, 0.2f, 0.3f, 1));
-    fb.clearDepth(1.0f);
+  const VertexArray va = vertexArrayOf(sc);
+  const DrawState st = blendedState();
+  auto drawnInPieces = [&](Context& ctx, size_t trianglesPerDraw) {
+    Framebuffer fb = clearedFramebuffer(W, H);
     for (size_t first = 0; first < sc.pos.size(); first += 3 * trianglesPerDraw)
       draw<Busy>(ctx, fb, st, va, {}, DrawCall::arrays(first, std::min(3 * trianglesPerDraw, sc.pos.size() - first)));
-    Frame f;
-    for (int y = 0; y < H; ++y)
-      for (int x = 0; x < W; ++x) {
-        f.color.push_back(fb.color(x, y));
-        f.depth.push_back(fb.depth(x, y));
-      }
-    return f;
+    return frameOf(fb);
   };
   Context serial(1), parallel(2);
-  const Frame pieces = frameOf(serial, 1000);
-  EXPECT_TRUE(identical(frameOf(serial, 7000), pieces));
-  EXPECT_TRUE(identical(frameOf(parallel, 7000), pieces));
+  const Frame pieces = drawnInPieces(serial, 1000);
+  EXPECT_TRUE(identical(drawnInPieces(serial, 7000), pieces));
+  EXPECT_TRUE(identical(drawnInPieces(parallel, 7000), pieces));
 }
 
 }  // namespace
