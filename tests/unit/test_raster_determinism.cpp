@@ -3,6 +3,7 @@
 // for a Context reused across frames.
 #include <cstring>
 
+#include "test_pictures.hpp"
 #include "test_raster_helpers.hpp"
 
 namespace rt {
@@ -52,10 +53,7 @@ Scene randomScene(uint32_t seed, int triangles) {
   return sc;
 }
 
-struct Frame {
-  std::vector<uint32_t> color;
-  std::vector<float> depth;
-};
+using Frame = texel::test::Picture;  // colour and depth, read back pixel by pixel
 
 // The scene's attributes: position, colour, texture coordinate, point size.
 VertexArray vertexArrayOf(const Scene& sc) {
@@ -83,16 +81,6 @@ DrawState blendedState() {
   return st;
 }
 
-Frame frameOf(const Framebuffer& fb) {
-  Frame f;
-  for (int y = 0; y < fb.height(); ++y)
-    for (int x = 0; x < fb.width(); ++x) {
-      f.color.push_back(fb.color(x, y));
-      f.depth.push_back(fb.depth(x, y));
-    }
-  return f;
-}
-
 Frame render(Context& ctx, const Scene& sc, int W, int H) {
   Framebuffer fb = clearedFramebuffer(W, H);
   const VertexArray va = vertexArrayOf(sc);
@@ -112,7 +100,7 @@ Frame render(Context& ctx, const Scene& sc, int W, int H) {
   st.primitive = Primitive::Lines;
   st.lineWidth = 2.0f;
   draw<Busy>(ctx, fb, st, va, {}, DrawCall::arrays(300, 300));
-  return frameOf(fb);
+  return texel::test::pictureOf(fb);
 }
 
 ::testing::AssertionResult identical(const Frame& a, const Frame& b) {
@@ -174,7 +162,7 @@ TEST(Determinism, OneDrawOfManyChunksEqualsItsPiecesDrawnInTurn) {
     Framebuffer fb = clearedFramebuffer(W, H);
     for (size_t first = 0; first < sc.pos.size(); first += 3 * trianglesPerDraw)
       draw<Busy>(ctx, fb, st, va, {}, DrawCall::arrays(first, std::min(3 * trianglesPerDraw, sc.pos.size() - first)));
-    return frameOf(fb);
+    return texel::test::pictureOf(fb);
   };
   Context serial(1), parallel(2);
   const Frame pieces = drawnInPieces(serial, 1000);
