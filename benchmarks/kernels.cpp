@@ -96,13 +96,13 @@ void BM_VertexStage(benchmark::State& state) {
 BENCHMARK(BM_VertexStage);
 
 // --- the sampler: per filter mode and format -------------------------------------------------
-Texture2D makeTexture(InternalFormat format) {
+Texture2D makeTexture(InternalFormat format, int size = 256) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> c(0.0f, 1.0f);
-  std::vector<vec4> rgba(256 * 256);
+  std::vector<vec4> rgba(size_t(size) * size_t(size));
   for (vec4& v : rgba) v = vec4(c(rng), c(rng), c(rng), 1.0f);
   Texture2D tex(format);
-  tex.setLevel(0, 256, 256, rgba);
+  tex.setLevel(0, size, size, rgba);
   tex.generateMipmaps();
   return tex;
 }
@@ -143,6 +143,33 @@ void BM_Sample2D(benchmark::State& state) {
                  simd::name(simd::active()));
 }
 BENCHMARK(BM_Sample2D)->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1, 2, 3}});
+
+// Trilinear RGBA8 quads by wrap mode, on a 256 x 256 texture and on a 250 x 250 one (sides
+// that are not powers of two).
+void BM_Sample2DWrap(benchmark::State& state) {
+  const Wrap wraps[] = {Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat, Wrap::ClampToBorder};
+  const char* const names[] = {"repeat", "clamp-to-edge", "mirrored-repeat", "clamp-to-border"};
+  const int size = state.range(1) ? 250 : 256;
+  const Texture2D tex = makeTexture(InternalFormat::RGBA8, size);
+  SamplerState s = makeSampler(2);
+  s.wrapS = s.wrapT = wraps[state.range(0)];
+  const vec2 dx(0.011f, 0.004f), dy(-0.002f, 0.017f);
+  for (auto _ : state) {
+    vec4 sum(0);
+    for (int q = 0; q < 1024; ++q) {
+      // Inside [0, 1] mostly, so that clamping wraps rarely, as on a model's UV atlas.
+      const vec2 at(std::fmod(float(q) * 0.0137f, 0.97f), std::fmod(float(q) * 0.0071f, 0.97f));
+      const vec2 c[4] = {at, at + dx, at - dy, at + dx - dy};
+      vec4 out[4];
+      textureQuad(tex, s, c, 0.0f, out);
+      sum += out[0] + out[1] + out[2] + out[3];
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * 4096);
+  state.SetLabel(std::string(names[state.range(0)]) + " " + std::to_string(size) + "^2 " + simd::name(simd::active()));
+}
+BENCHMARK(BM_Sample2DWrap)->ArgsProduct({{0, 1, 2, 3}, {0, 1}});
 
 // One lane at a time (textureGrad), the reference the quad path must equal.
 void BM_Sample2DPerLane(benchmark::State& state) {

@@ -70,18 +70,112 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) void bilinearQuadRgba8Avx51
     if (lanes & (1u << k)) out[k] = bilinearRgba8Avx512(texels + 4 * k, a[k], b[k]);
 }
 
-// The body of bilinearQuadRepeatPow2 for both AVX targets (the same instructions; AVX-512
-// only encodes them differently). Four lanes across each register.
-#define TEXEL_BILINEAR_QUAD_REPEAT_POW2                                                                        \
+// --- wrapTexel (table 8.20) on the lanes of a register ---------------------------------------
+// Every mode but GL_CLAMP_TO_BORDER, exactly as texel/texture/wrap.hpp computes it. The
+// remainder of GL_REPEAT on a side that is not a power of two, and of GL_MIRRORED_REPEAT,
+// divides in float: for |i| <= 2^22, i is exact and floor(i * fl(1 / n)) is the quotient, or
+// one off where the two roundings (2^-24 each) carry the product onto or off an integer; one
+// step each way makes the remainder exact.
+constexpr float kRemainderRange = 4194304.0f;  // 2^22
+
+// Whether wrapping a side of n texels in `mode` takes the remainder.
+inline bool takesRemainder(Wrap mode, int n) {
+  return mode == Wrap::MirroredRepeat || (mode == Wrap::Repeat && (n & (n - 1)) != 0);
+}
+
+// i mod n in [0, n), n > 0 (invN = 1 / n), for |i| <= 2^22.
+[[gnu::always_inline]] __attribute__((target("avx2"))) inline __m128i remainder4(__m128i i, __m128i n, __m128 invN) {
+  const __m128i q = _mm_cvttps_epi32(_mm_floor_ps(_mm_mul_ps(_mm_cvtepi32_ps(i), invN)));
+  __m128i m = _mm_sub_epi32(i, _mm_mullo_epi32(q, n));
+  m = _mm_add_epi32(m, _mm_and_si128(_mm_cmpgt_epi32(_mm_setzero_si128(), m), n));  // m < 0: + n
+  return _mm_sub_epi32(m, _mm_andnot_si128(_mm_cmpgt_epi32(n, m), n));               // m >= n: - n
+}
+[[gnu::always_inline]] __attribute__((target("avx2"))) inline __m256i remainder8(__m256i i, __m256i n, __m256 invN) {
+  const __m256i q = _mm256_cvttps_epi32(_mm256_floor_ps(_mm256_mul_ps(_mm256_cvtepi32_ps(i), invN)));
+  __m256i m = _mm256_sub_epi32(i, _mm256_mullo_epi32(q, n));
+  m = _mm256_add_epi32(m, _mm256_and_si256(_mm256_cmpgt_epi32(_mm256_setzero_si256(), m), n));
+  return _mm256_sub_epi32(m, _mm256_andnot_si256(_mm256_cmpgt_epi32(n, m), n));
+}
+
+// One axis of a kernel's levels: each lane's side n, and what wrapping it needs.
+struct WrapAxis4 {
+  Wrap mode;
+  bool pow2;       // every lane's n is a power of two
+  __m128i n, last;  // n, n - 1
+  __m128i period;   // 2 n (GL_MIRRORED_REPEAT)
+  __m128 inverse;   // 1 / n, or 1 / (2 n) for GL_MIRRORED_REPEAT
+};
+struct WrapAxis8 {  // lanes 0-3 on the lower level, 4-7 on the upper
+  Wrap mode;
+  bool pow2;
+  __m256i n, last, period;
+  __m256 inverse;
+};
+
+[[gnu::always_inline]] __attribute__((target("avx2"))) inline WrapAxis4 wrapAxis4(Wrap mode, int n) {
+  const bool mirrored = mode == Wrap::MirroredRepeat;
+  return {mode, (n & (n - 1)) == 0, _mm_set1_epi32(n), _mm_set1_epi32(n - 1), _mm_set1_epi32(2 * n),
+          _mm_set1_ps(1.0f / float(mirrored ? 2 * n : n))};
+}
+[[gnu::always_inline]] __attribute__((target("avx2"))) inline __m256i halves(int lower, int upper) {
+  return _mm256_setr_epi32(lower, lower, lower, lower, upper, upper, upper, upper);
+}
+// Lanes 0-3 on a level of side nLower, 4-7 on one of side nUpper.
+[[gnu::always_inline]] __attribute__((target("avx2"))) inline WrapAxis8 wrapAxis8(Wrap mode, int nLower, int nUpper) {
+  const bool mirrored = mode == Wrap::MirroredRepeat;
+  const float il = 1.0f / float(mirrored ? 2 * nLower : nLower), iu = 1.0f / float(mirrored ? 2 * nUpper : nUpper);
+  return {mode,
+          (nLower & (nLower - 1)) == 0 && (nUpper & (nUpper - 1)) == 0,
+          halves(nLower, nUpper),
+          halves(nLower - 1, nUpper - 1),
+          halves(2 * nLower, 2 * nUpper),
+          _mm256_setr_ps(il, il, il, il, iu, iu, iu, iu)};
+}
+
+// wrapTexel(a.mode, i, n) on every lane.
+[[gnu::always_inline]] __attribute__((target("avx2"))) inline __m128i wrapTexels(const WrapAxis4& a, __m128i i) {
+  switch (a.mode) {
+    case Wrap::Repeat: return a.pow2 ? _mm_and_si128(i, a.last) : remainder4(i, a.n, a.inverse);
+    case Wrap::MirroredRepeat: {  // m = i mod 2n; m < n ? m : 2n - 1 - m
+      const __m128i m = remainder4(i, a.period, a.inverse);
+      const __m128i mirrored = _mm_sub_epi32(_mm_sub_epi32(a.period, _mm_set1_epi32(1)), m);
+      return _mm_blendv_epi8(m, mirrored, _mm_cmpgt_epi32(m, a.last));
+    }
+    case Wrap::MirrorClampToEdge:  // min(i < 0 ? -(1 + i) : i, n - 1), and -(1 + i) is ~i
+      return _mm_min_epi32(_mm_xor_si128(i, _mm_srai_epi32(i, 31)), a.last);
+    default:  // GL_CLAMP_TO_EDGE: clamp(i, 0, n - 1)
+      return _mm_min_epi32(_mm_max_epi32(i, _mm_setzero_si128()), a.last);
+  }
+}
+[[gnu::always_inline]] __attribute__((target("avx2"))) inline __m256i wrapTexels(const WrapAxis8& a, __m256i i) {
+  switch (a.mode) {
+    case Wrap::Repeat: return a.pow2 ? _mm256_and_si256(i, a.last) : remainder8(i, a.n, a.inverse);
+    case Wrap::MirroredRepeat: {
+      const __m256i m = remainder8(i, a.period, a.inverse);
+      const __m256i mirrored = _mm256_sub_epi32(_mm256_sub_epi32(a.period, _mm256_set1_epi32(1)), m);
+      return _mm256_blendv_epi8(m, mirrored, _mm256_cmpgt_epi32(m, a.last));
+    }
+    case Wrap::MirrorClampToEdge: return _mm256_min_epi32(_mm256_xor_si256(i, _mm256_srai_epi32(i, 31)), a.last);
+    default: return _mm256_min_epi32(_mm256_max_epi32(i, _mm256_setzero_si256()), a.last);
+  }
+}
+
+// The body of bilinearQuad for both AVX targets (the same instructions; AVX-512 only
+// encodes them differently). Four lanes across each register.
+#define TEXEL_BILINEAR_QUAD                                                                                     \
   const __m128 cx = _mm_setr_ps(c[0].x, c[1].x, c[2].x, c[3].x), cy = _mm_setr_ps(c[0].y, c[1].y, c[2].y, c[3].y); \
   const __m128 half = _mm_set1_ps(0.5f);                                                                      \
-  const __m128 x = _mm_sub_ps(_mm_mul_ps(cx, _mm_set1_ps(float(width))), half);                               \
-  const __m128 y = _mm_sub_ps(_mm_mul_ps(cy, _mm_set1_ps(float(height))), half);                              \
-  /* floorToInt's range, |x| < 2^30 (false for NaN), on every lane that runs */                               \
-  const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff)), range = _mm_set1_ps(1073741824.0f);    \
-  const int inRange = _mm_movemask_ps(_mm_and_ps(_mm_cmplt_ps(_mm_and_ps(x, absMask), range),                 \
-                                                 _mm_cmplt_ps(_mm_and_ps(y, absMask), range)));               \
-  if ((unsigned(inRange) & lanes) != lanes) return false;                                                      \
+  const __m128 x0 = _mm_sub_ps(_mm_mul_ps(cx, _mm_set1_ps(float(width))), half);                              \
+  const __m128 y0 = _mm_sub_ps(_mm_mul_ps(cy, _mm_set1_ps(float(height))), half);                             \
+  /* floorToInt's range, |x| < 2^30 (false for NaN), or the remainder's, on every lane that runs; */         \
+  /* the lanes that do not run and lie outside it are moved to 0, so that every index is a texel */           \
+  const WrapAxis4 wrapX = wrapAxis4(wrapS, width), wrapY = wrapAxis4(wrapT, height);                          \
+  const bool remainders = takesRemainder(wrapS, width) || takesRemainder(wrapT, height);                      \
+  const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));                                        \
+  const __m128 range = _mm_set1_ps(remainders ? kRemainderRange : 1073741824.0f);                             \
+  const __m128 inside = _mm_and_ps(_mm_cmplt_ps(_mm_and_ps(x0, absMask), range), _mm_cmplt_ps(_mm_and_ps(y0, absMask), range)); \
+  if ((unsigned(_mm_movemask_ps(inside)) & lanes) != lanes) return false;                                      \
+  const __m128 x = _mm_and_ps(x0, inside), y = _mm_and_ps(y0, inside);                                        \
   /* floor: truncate, then step down where that went up (x < float(int(x))) */                               \
   const __m128i tx = _mm_cvttps_epi32(x), ty = _mm_cvttps_epi32(y);                                           \
   const __m128i i0 = _mm_add_epi32(tx, _mm_castps_si128(_mm_cmplt_ps(x, _mm_cvtepi32_ps(tx))));               \
@@ -91,17 +185,27 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) void bilinearQuadRgba8Avx51
   __m128 a = _mm_sub_ps(x, _mm_cvtepi32_ps(i0)), b = _mm_sub_ps(y, _mm_cvtepi32_ps(j0));                      \
   a = _mm_and_ps(a, _mm_and_ps(_mm_cmpge_ps(a, zero), _mm_cmplt_ps(a, one)));                                 \
   b = _mm_and_ps(b, _mm_and_ps(_mm_cmpge_ps(b, zero), _mm_cmplt_ps(b, one)));                                 \
-  /* GL_REPEAT on a power of two: a mask; then the four texels of each footprint */                           \
-  const __m128i mx = _mm_set1_epi32(width - 1), my = _mm_set1_epi32(height - 1), w = _mm_set1_epi32(width);    \
-  const __m128i ones = _mm_set1_epi32(1);                                                                     \
-  const __m128i ia = _mm_and_si128(i0, mx), ib = _mm_and_si128(_mm_add_epi32(i0, ones), mx);                   \
-  const __m128i ra = _mm_mullo_epi32(_mm_and_si128(j0, my), w);                                               \
-  const __m128i rb = _mm_mullo_epi32(_mm_and_si128(_mm_add_epi32(j0, ones), my), w);                          \
+  /* the wrapped texel coordinates (table 8.20); then the four texels of each footprint */                    \
+  const __m128i ones = _mm_set1_epi32(1), w = _mm_set1_epi32(width);                                          \
+  const __m128i ia = wrapTexels(wrapX, i0), ib = wrapTexels(wrapX, _mm_add_epi32(i0, ones));                   \
+  const __m128i ra = _mm_mullo_epi32(wrapTexels(wrapY, j0), w);                                               \
+  const __m128i rb = _mm_mullo_epi32(wrapTexels(wrapY, _mm_add_epi32(j0, ones)), w);                          \
   const int* base = reinterpret_cast<const int*>(texels);                                                     \
-  const __m128i t00 = _mm_i32gather_epi32(base, _mm_add_epi32(ra, ia), 4);                                    \
-  const __m128i t10 = _mm_i32gather_epi32(base, _mm_add_epi32(ra, ib), 4);                                    \
-  const __m128i t01 = _mm_i32gather_epi32(base, _mm_add_epi32(rb, ia), 4);                                    \
-  const __m128i t11 = _mm_i32gather_epi32(base, _mm_add_epi32(rb, ib), 4);                                    \
+  __m128i t00, t10, t01, t11;                                                                                 \
+  if (_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(ib, _mm_add_epi32(ia, ones)))) == 0xf) {                \
+    /* every lane's (i0, j) and (i0 + 1, j) are neighbours: one 64-bit element brings both */                 \
+    const auto* pairs = reinterpret_cast<const long long*>(texels);                                           \
+    const __m256i split = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7); /* left texels low, right high */        \
+    const __m256i row0 = _mm256_permutevar8x32_epi32(_mm256_i32gather_epi64(pairs, _mm_add_epi32(ra, ia), 4), split); \
+    const __m256i row1 = _mm256_permutevar8x32_epi32(_mm256_i32gather_epi64(pairs, _mm_add_epi32(rb, ia), 4), split); \
+    t00 = _mm256_castsi256_si128(row0), t10 = _mm256_extracti128_si256(row0, 1);                              \
+    t01 = _mm256_castsi256_si128(row1), t11 = _mm256_extracti128_si256(row1, 1);                              \
+  } else {                                                                                                    \
+    t00 = _mm_i32gather_epi32(base, _mm_add_epi32(ra, ia), 4);                                                \
+    t10 = _mm_i32gather_epi32(base, _mm_add_epi32(ra, ib), 4);                                                \
+    t01 = _mm_i32gather_epi32(base, _mm_add_epi32(rb, ia), 4);                                                \
+    t11 = _mm_i32gather_epi32(base, _mm_add_epi32(rb, ib), 4);                                                \
+  }                                                                                                           \
   /* the weights and, channel by channel, the sum in bilinearRgba8's order */                                 \
   const __m128 na = _mm_sub_ps(one, a), nb = _mm_sub_ps(one, b);                                              \
   const __m128 w00 = _mm_mul_ps(na, nb), w10 = _mm_mul_ps(a, nb), w01 = _mm_mul_ps(na, b), w11 = _mm_mul_ps(a, b); \
@@ -131,38 +235,61 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) void bilinearQuadRgba8Avx51
 
 // C: the channels the format stores (filter_rgba8.hpp).
 template <int C>
-__attribute__((target("avx2"))) bool bilinearQuadRepeatPow2Avx2C(const uint32_t* texels, int width, int height,
-                                                                  const vec2 c[4], unsigned lanes, vec4 out[4]) {
-  TEXEL_BILINEAR_QUAD_REPEAT_POW2
+__attribute__((target("avx2"))) bool bilinearQuadAvx2C(const uint32_t* texels, int width, int height, Wrap wrapS,
+                                                        Wrap wrapT, const vec2 c[4], unsigned lanes, vec4 out[4]) {
+  TEXEL_BILINEAR_QUAD
 }
 
 template <int C>
-__attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadRepeatPow2Avx512C(
-    const uint32_t* texels, int width, int height, const vec2 c[4], unsigned lanes, vec4 out[4]) {
-  TEXEL_BILINEAR_QUAD_REPEAT_POW2
+__attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadAvx512C(const uint32_t* texels, int width,
+                                                                                int height, Wrap wrapS, Wrap wrapT,
+                                                                                const vec2 c[4], unsigned lanes,
+                                                                                vec4 out[4]) {
+  TEXEL_BILINEAR_QUAD
 }
 
-bool bilinearQuadRepeatPow2Avx2(const uint32_t* texels, int width, int height, int channels, const vec2 c[4],
-                                unsigned lanes, vec4 out[4]) {
+bool bilinearQuadAvx2(const uint32_t* texels, int width, int height, int channels, Wrap wrapS, Wrap wrapT,
+                      const vec2 c[4], unsigned lanes, vec4 out[4]) {
   switch (channels) {
-    case 1: return bilinearQuadRepeatPow2Avx2C<1>(texels, width, height, c, lanes, out);
-    case 2: return bilinearQuadRepeatPow2Avx2C<2>(texels, width, height, c, lanes, out);
-    case 3: return bilinearQuadRepeatPow2Avx2C<3>(texels, width, height, c, lanes, out);
-    default: return bilinearQuadRepeatPow2Avx2C<4>(texels, width, height, c, lanes, out);
+    case 1: return bilinearQuadAvx2C<1>(texels, width, height, wrapS, wrapT, c, lanes, out);
+    case 2: return bilinearQuadAvx2C<2>(texels, width, height, wrapS, wrapT, c, lanes, out);
+    case 3: return bilinearQuadAvx2C<3>(texels, width, height, wrapS, wrapT, c, lanes, out);
+    default: return bilinearQuadAvx2C<4>(texels, width, height, wrapS, wrapT, c, lanes, out);
   }
 }
 
-bool bilinearQuadRepeatPow2Avx512(const uint32_t* texels, int width, int height, int channels, const vec2 c[4],
-                                  unsigned lanes, vec4 out[4]) {
+bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int channels, Wrap wrapS, Wrap wrapT,
+                        const vec2 c[4], unsigned lanes, vec4 out[4]) {
   switch (channels) {
-    case 1: return bilinearQuadRepeatPow2Avx512C<1>(texels, width, height, c, lanes, out);
-    case 2: return bilinearQuadRepeatPow2Avx512C<2>(texels, width, height, c, lanes, out);
-    case 3: return bilinearQuadRepeatPow2Avx512C<3>(texels, width, height, c, lanes, out);
-    default: return bilinearQuadRepeatPow2Avx512C<4>(texels, width, height, c, lanes, out);
+    case 1: return bilinearQuadAvx512C<1>(texels, width, height, wrapS, wrapT, c, lanes, out);
+    case 2: return bilinearQuadAvx512C<2>(texels, width, height, wrapS, wrapT, c, lanes, out);
+    case 3: return bilinearQuadAvx512C<3>(texels, width, height, wrapS, wrapT, c, lanes, out);
+    default: return bilinearQuadAvx512C<4>(texels, width, height, wrapS, wrapT, c, lanes, out);
   }
 }
 
-#undef TEXEL_BILINEAR_QUAD_REPEAT_POW2
+#undef TEXEL_BILINEAR_QUAD
+
+// Both trilinear kernels' gather where each footprint's two texels of a row are neighbours in
+// memory: row0, row1 (lanes 0-3 into the lower level, 4-7 into the upper) index t00 and t01,
+// and one 64-bit element brings each with its right-hand neighbour, t10 and t11 — half the
+// elements of four 32-bit gathers. Sets t00, t10, t01, t11 in the kernels' lane order.
+#define TEXEL_GATHER_TEXEL_PAIRS(row0, row1)                                                                    \
+  {                                                                                                           \
+    const __m256i r0 = (row0), r1 = (row1);                                                                   \
+    const auto* lowerPairs = reinterpret_cast<const long long*>(baseLower);                                   \
+    const auto* upperPairs = reinterpret_cast<const long long*>(baseUpper);                                   \
+    const __m256 l0 = _mm256_castsi256_ps(_mm256_i32gather_epi64(lowerPairs, _mm256_castsi256_si128(r0), 4));   \
+    const __m256 u0 = _mm256_castsi256_ps(_mm256_i32gather_epi64(upperPairs, _mm256_extracti128_si256(r0, 1), 4)); \
+    const __m256 l1 = _mm256_castsi256_ps(_mm256_i32gather_epi64(lowerPairs, _mm256_castsi256_si128(r1), 4));   \
+    const __m256 u1 = _mm256_castsi256_ps(_mm256_i32gather_epi64(upperPairs, _mm256_extracti128_si256(r1, 1), 4)); \
+    /* even dwords are the left texels, odd the right; the shuffle leaves lanes 0 1 4 5 2 3 6 7 */            \
+    constexpr int evens = _MM_SHUFFLE(2, 0, 2, 0), odds = _MM_SHUFFLE(3, 1, 3, 1), order = _MM_SHUFFLE(3, 1, 2, 0); \
+    t00 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l0, u0, evens)), order);             \
+    t10 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l0, u0, odds)), order);              \
+    t01 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l1, u1, evens)), order);             \
+    t11 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l1, u1, odds)), order);              \
+  }
 
 // The second half of both trilinear kernels: from the eight footprints' fractions a, b and
 // texels t00, t10, t01, t11 (lanes 0-3 the quad's lanes on the lower level, 4-7 on the upper)
@@ -200,22 +327,28 @@ bool bilinearQuadRepeatPow2Avx512(const uint32_t* texels, int width, int height,
     if (lanes & (1u << l)) _mm_storeu_ps(&out[l].x, ch[l]);                                                   \
   return true;
 
-// The body of trilinearQuadRepeatPow2 for both AVX targets: lanes 0-3 of each 256-bit
-// register are the quad's lanes on the lower level, lanes 4-7 the same lanes on the upper.
-#define TEXEL_TRILINEAR_QUAD_REPEAT_POW2                                                                        \
+// The body of trilinearQuad for both AVX targets: lanes 0-3 of each 256-bit register are
+// the quad's lanes on the lower level, lanes 4-7 the same lanes on the upper.
+#define TEXEL_TRILINEAR_QUAD                                                                                    \
   const __m128 cx4 = _mm_setr_ps(c[0].x, c[1].x, c[2].x, c[3].x), cy4 = _mm_setr_ps(c[0].y, c[1].y, c[2].y, c[3].y); \
   const __m256 cx = _mm256_set_m128(cx4, cx4), cy = _mm256_set_m128(cy4, cy4);                                \
   const float wl = float(lower.width), wu = float(upper.width), hl = float(lower.height), hu = float(upper.height); \
   const __m256 half = _mm256_set1_ps(0.5f);                                                                   \
-  const __m256 x = _mm256_sub_ps(_mm256_mul_ps(cx, _mm256_setr_ps(wl, wl, wl, wl, wu, wu, wu, wu)), half);    \
-  const __m256 y = _mm256_sub_ps(_mm256_mul_ps(cy, _mm256_setr_ps(hl, hl, hl, hl, hu, hu, hu, hu)), half);    \
-  /* floorToInt's range, |x| < 2^30 (false for NaN), on every lane that runs, on both levels */               \
+  const __m256 x0 = _mm256_sub_ps(_mm256_mul_ps(cx, _mm256_setr_ps(wl, wl, wl, wl, wu, wu, wu, wu)), half);   \
+  const __m256 y0 = _mm256_sub_ps(_mm256_mul_ps(cy, _mm256_setr_ps(hl, hl, hl, hl, hu, hu, hu, hu)), half);   \
+  /* floorToInt's range, |x| < 2^30 (false for NaN), or the remainder's, on every lane that runs, on */       \
+  /* both levels; the lanes that do not run and lie outside it are moved to 0 */                              \
+  const WrapAxis8 wrapX = wrapAxis8(wrapS, lower.width, upper.width);                                         \
+  const WrapAxis8 wrapY = wrapAxis8(wrapT, lower.height, upper.height);                                       \
+  const bool remainders = takesRemainder(wrapS, lower.width) || takesRemainder(wrapS, upper.width) ||          \
+                          takesRemainder(wrapT, lower.height) || takesRemainder(wrapT, upper.height);          \
   const __m256 absMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));                                  \
-  const __m256 range = _mm256_set1_ps(1073741824.0f);                                                         \
-  const int inRange = _mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(_mm256_and_ps(x, absMask), range, _CMP_LT_OQ), \
-                                                       _mm256_cmp_ps(_mm256_and_ps(y, absMask), range, _CMP_LT_OQ))); \
+  const __m256 range = _mm256_set1_ps(remainders ? kRemainderRange : 1073741824.0f);                          \
+  const __m256 inside = _mm256_and_ps(_mm256_cmp_ps(_mm256_and_ps(x0, absMask), range, _CMP_LT_OQ),            \
+                                      _mm256_cmp_ps(_mm256_and_ps(y0, absMask), range, _CMP_LT_OQ));           \
   const unsigned both = (lanes & 0xfu) | (lanes & 0xfu) << 4;                                                 \
-  if ((unsigned(inRange) & both) != both) return false;                                                        \
+  if ((unsigned(_mm256_movemask_ps(inside)) & both) != both) return false;                                     \
+  const __m256 x = _mm256_and_ps(x0, inside), y = _mm256_and_ps(y0, inside);                                  \
   /* floor: truncate, then step down where that went up */                                                    \
   const __m256i tx = _mm256_cvttps_epi32(x), ty = _mm256_cvttps_epi32(y);                                     \
   const __m256i i0 = _mm256_add_epi32(tx, _mm256_castps_si256(_mm256_cmp_ps(x, _mm256_cvtepi32_ps(tx), _CMP_LT_OQ))); \
@@ -225,62 +358,64 @@ bool bilinearQuadRepeatPow2Avx512(const uint32_t* texels, int width, int height,
   __m256 a = _mm256_sub_ps(x, _mm256_cvtepi32_ps(i0)), b = _mm256_sub_ps(y, _mm256_cvtepi32_ps(j0));          \
   a = _mm256_and_ps(a, _mm256_and_ps(_mm256_cmp_ps(a, zero, _CMP_GE_OQ), _mm256_cmp_ps(a, one, _CMP_LT_OQ)));  \
   b = _mm256_and_ps(b, _mm256_and_ps(_mm256_cmp_ps(b, zero, _CMP_GE_OQ), _mm256_cmp_ps(b, one, _CMP_LT_OQ)));  \
-  /* GL_REPEAT on a power of two: a mask per level; then the four texels of each footprint */                 \
-  const __m256i mx = _mm256_setr_epi32(lower.width - 1, lower.width - 1, lower.width - 1, lower.width - 1,      \
-                                       upper.width - 1, upper.width - 1, upper.width - 1, upper.width - 1);     \
-  const __m256i my = _mm256_setr_epi32(lower.height - 1, lower.height - 1, lower.height - 1, lower.height - 1,  \
-                                       upper.height - 1, upper.height - 1, upper.height - 1, upper.height - 1); \
-  const __m256i w = _mm256_setr_epi32(lower.width, lower.width, lower.width, lower.width, upper.width,           \
-                                      upper.width, upper.width, upper.width);                                  \
+  /* the wrapped texel coordinates on each level (table 8.20); then the four texels of each footprint */      \
   const __m256i ones = _mm256_set1_epi32(1);                                                                  \
-  const __m256i ia = _mm256_and_si256(i0, mx), ib = _mm256_and_si256(_mm256_add_epi32(i0, ones), mx);          \
-  const __m256i ra = _mm256_mullo_epi32(_mm256_and_si256(j0, my), w);                                         \
-  const __m256i rb = _mm256_mullo_epi32(_mm256_and_si256(_mm256_add_epi32(j0, ones), my), w);                 \
+  const __m256i ia = wrapTexels(wrapX, i0), ib = wrapTexels(wrapX, _mm256_add_epi32(i0, ones));                \
+  const __m256i ra = _mm256_mullo_epi32(wrapTexels(wrapY, j0), wrapX.n);                                      \
+  const __m256i rb = _mm256_mullo_epi32(wrapTexels(wrapY, _mm256_add_epi32(j0, ones)), wrapX.n);              \
   const int* baseLower = reinterpret_cast<const int*>(lower.texels);                                          \
   const int* baseUpper = reinterpret_cast<const int*>(upper.texels);                                          \
-  __m256i t[4]; /* t00, t10, t01, t11: the lower level's texels in lanes 0-3, the upper's in 4-7 */           \
-  const __m256i index[4] = {_mm256_add_epi32(ra, ia), _mm256_add_epi32(ra, ib), _mm256_add_epi32(rb, ia),        \
-                            _mm256_add_epi32(rb, ib)};                                                        \
-  for (int n = 0; n < 4; ++n)                                                                                 \
-    t[n] = _mm256_set_m128i(_mm_i32gather_epi32(baseUpper, _mm256_extracti128_si256(index[n], 1), 4),         \
-                            _mm_i32gather_epi32(baseLower, _mm256_castsi256_si128(index[n]), 4));              \
-  const __m256i t00 = t[0], t10 = t[1], t01 = t[2], t11 = t[3];                                               \
+  __m256i t00, t10, t01, t11; /* the lower level's texels in lanes 0-3, the upper's in 4-7 */                \
+  if (unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(ib, _mm256_add_epi32(ia, ones))))) == 0xffu) { \
+    /* every lane's (i0, j) and (i0 + 1, j) are neighbours in memory */                                       \
+    TEXEL_GATHER_TEXEL_PAIRS(_mm256_add_epi32(ra, ia), _mm256_add_epi32(rb, ia))                               \
+  } else {                                                                                                    \
+    __m256i t[4];                                                                                             \
+    const __m256i index[4] = {_mm256_add_epi32(ra, ia), _mm256_add_epi32(ra, ib), _mm256_add_epi32(rb, ia),      \
+                              _mm256_add_epi32(rb, ib)};                                                      \
+    for (int n = 0; n < 4; ++n)                                                                               \
+      t[n] = _mm256_set_m128i(_mm_i32gather_epi32(baseUpper, _mm256_extracti128_si256(index[n], 1), 4),       \
+                              _mm_i32gather_epi32(baseLower, _mm256_castsi256_si128(index[n]), 4));            \
+    t00 = t[0], t10 = t[1], t01 = t[2], t11 = t[3];                                                           \
+  }                                                                                                           \
   const __m128 wLower = _mm_set1_ps(1.0f - weight), wUpper = _mm_set1_ps(weight);                             \
   TEXEL_TRILINEAR_FILTER_AND_BLEND
 
 template <int C>
-__attribute__((target("avx2"))) bool trilinearQuadRepeatPow2Avx2C(LevelRgba8 lower, LevelRgba8 upper, float weight,
-                                                                   const vec2 c[4], unsigned lanes, vec4 out[4]) {
-  TEXEL_TRILINEAR_QUAD_REPEAT_POW2
+__attribute__((target("avx2"))) bool trilinearQuadAvx2C(LevelRgba8 lower, LevelRgba8 upper, Wrap wrapS, Wrap wrapT,
+                                                         float weight, const vec2 c[4], unsigned lanes, vec4 out[4]) {
+  TEXEL_TRILINEAR_QUAD
 }
 
 template <int C>
-__attribute__((target("avx512f,avx512bw,avx512vl"))) bool trilinearQuadRepeatPow2Avx512C(
-    LevelRgba8 lower, LevelRgba8 upper, float weight, const vec2 c[4], unsigned lanes, vec4 out[4]) {
-  TEXEL_TRILINEAR_QUAD_REPEAT_POW2
+__attribute__((target("avx512f,avx512bw,avx512vl"))) bool trilinearQuadAvx512C(LevelRgba8 lower, LevelRgba8 upper,
+                                                                                 Wrap wrapS, Wrap wrapT, float weight,
+                                                                                 const vec2 c[4], unsigned lanes,
+                                                                                 vec4 out[4]) {
+  TEXEL_TRILINEAR_QUAD
 }
 
-bool trilinearQuadRepeatPow2Avx2(LevelRgba8 lower, LevelRgba8 upper, int channels, float weight, const vec2 c[4],
-                                 unsigned lanes, vec4 out[4]) {
+bool trilinearQuadAvx2(LevelRgba8 lower, LevelRgba8 upper, int channels, Wrap wrapS, Wrap wrapT, float weight,
+                       const vec2 c[4], unsigned lanes, vec4 out[4]) {
   switch (channels) {
-    case 1: return trilinearQuadRepeatPow2Avx2C<1>(lower, upper, weight, c, lanes, out);
-    case 2: return trilinearQuadRepeatPow2Avx2C<2>(lower, upper, weight, c, lanes, out);
-    case 3: return trilinearQuadRepeatPow2Avx2C<3>(lower, upper, weight, c, lanes, out);
-    default: return trilinearQuadRepeatPow2Avx2C<4>(lower, upper, weight, c, lanes, out);
+    case 1: return trilinearQuadAvx2C<1>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
+    case 2: return trilinearQuadAvx2C<2>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
+    case 3: return trilinearQuadAvx2C<3>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
+    default: return trilinearQuadAvx2C<4>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
   }
 }
 
-bool trilinearQuadRepeatPow2Avx512(LevelRgba8 lower, LevelRgba8 upper, int channels, float weight, const vec2 c[4],
-                                   unsigned lanes, vec4 out[4]) {
+bool trilinearQuadAvx512(LevelRgba8 lower, LevelRgba8 upper, int channels, Wrap wrapS, Wrap wrapT, float weight,
+                         const vec2 c[4], unsigned lanes, vec4 out[4]) {
   switch (channels) {
-    case 1: return trilinearQuadRepeatPow2Avx512C<1>(lower, upper, weight, c, lanes, out);
-    case 2: return trilinearQuadRepeatPow2Avx512C<2>(lower, upper, weight, c, lanes, out);
-    case 3: return trilinearQuadRepeatPow2Avx512C<3>(lower, upper, weight, c, lanes, out);
-    default: return trilinearQuadRepeatPow2Avx512C<4>(lower, upper, weight, c, lanes, out);
+    case 1: return trilinearQuadAvx512C<1>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
+    case 2: return trilinearQuadAvx512C<2>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
+    case 3: return trilinearQuadAvx512C<3>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
+    default: return trilinearQuadAvx512C<4>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
   }
 }
 
-#undef TEXEL_TRILINEAR_QUAD_REPEAT_POW2
+#undef TEXEL_TRILINEAR_QUAD
 
 // The body of trilinearQuadCube for both AVX targets: lanes 0-3 are the quad's lanes on the
 // lower level, 4-7 on the upper; a lane's texel (i, j) on its face is texel
@@ -319,19 +454,14 @@ bool trilinearQuadRepeatPow2Avx512(LevelRgba8 lower, LevelRgba8 upper, int chann
   const __m256i index00 = _mm256_add_epi32(_mm256_mullo_epi32(row, ni), i0);                                  \
   const int* baseLower = reinterpret_cast<const int*>(lower.texels);                                          \
   const int* baseUpper = reinterpret_cast<const int*>(upper.texels);                                          \
-  const __m256i ones = _mm256_set1_epi32(1);                                                                  \
-  const __m256i index[4] = {index00, _mm256_add_epi32(index00, ones), _mm256_add_epi32(index00, ni),           \
-                            _mm256_add_epi32(_mm256_add_epi32(index00, ni), ones)};                          \
-  __m256i texel[4]; /* t00, t10, t01, t11 */                                                                  \
-  for (int k = 0; k < 4; ++k) {                                                                               \
-    /* lanes that do not run read texel 0 */                                                                  \
-    const __m256i at = _mm256_and_si256(index[k], _mm256_setr_epi32(-int(lanes & 1u), -int((lanes >> 1) & 1u),   \
-                                        -int((lanes >> 2) & 1u), -int((lanes >> 3) & 1u), -int(lanes & 1u),      \
-                                        -int((lanes >> 1) & 1u), -int((lanes >> 2) & 1u), -int((lanes >> 3) & 1u))); \
-    texel[k] = _mm256_set_m128i(_mm_i32gather_epi32(baseUpper, _mm256_extracti128_si256(at, 1), 4),           \
-                                _mm_i32gather_epi32(baseLower, _mm256_castsi256_si128(at), 4));               \
-  }                                                                                                           \
-  const __m256i t00 = texel[0], t10 = texel[1], t01 = texel[2], t11 = texel[3];                               \
+  /* inside the face, (i0, j) and (i0 + 1, j) are neighbours in memory; lanes that do not run */              \
+  /* read texels 0 and 1 */                                                                                   \
+  const __m256i running = _mm256_setr_epi32(-int(lanes & 1u), -int((lanes >> 1) & 1u), -int((lanes >> 2) & 1u), \
+                                            -int((lanes >> 3) & 1u), -int(lanes & 1u), -int((lanes >> 1) & 1u),  \
+                                            -int((lanes >> 2) & 1u), -int((lanes >> 3) & 1u));                \
+  __m256i t00, t10, t01, t11;                                                                                 \
+  TEXEL_GATHER_TEXEL_PAIRS(_mm256_and_si256(index00, running),                                                \
+                           _mm256_and_si256(_mm256_add_epi32(index00, ni), running))                          \
   const __m128 wUpper = _mm_loadu_ps(weight), wLower = _mm_sub_ps(_mm_set1_ps(1.0f), wUpper);                 \
   TEXEL_TRILINEAR_FILTER_AND_BLEND
 
@@ -371,13 +501,14 @@ bool trilinearQuadCubeAvx512(CubeLevelRgba8 lower, CubeLevelRgba8 upper, int cha
 
 #undef TEXEL_TRILINEAR_QUAD_CUBE
 #undef TEXEL_TRILINEAR_FILTER_AND_BLEND
+#undef TEXEL_GATHER_TEXEL_PAIRS
 
 #else
 
-bool bilinearQuadRepeatPow2Avx2(const uint32_t*, int, int, int, const vec2*, unsigned, vec4*) { return false; }
-bool bilinearQuadRepeatPow2Avx512(const uint32_t*, int, int, int, const vec2*, unsigned, vec4*) { return false; }
-bool trilinearQuadRepeatPow2Avx2(LevelRgba8, LevelRgba8, int, float, const vec2*, unsigned, vec4*) { return false; }
-bool trilinearQuadRepeatPow2Avx512(LevelRgba8, LevelRgba8, int, float, const vec2*, unsigned, vec4*) { return false; }
+bool bilinearQuadAvx2(const uint32_t*, int, int, int, Wrap, Wrap, const vec2*, unsigned, vec4*) { return false; }
+bool bilinearQuadAvx512(const uint32_t*, int, int, int, Wrap, Wrap, const vec2*, unsigned, vec4*) { return false; }
+bool trilinearQuadAvx2(LevelRgba8, LevelRgba8, int, Wrap, Wrap, float, const vec2*, unsigned, vec4*) { return false; }
+bool trilinearQuadAvx512(LevelRgba8, LevelRgba8, int, Wrap, Wrap, float, const vec2*, unsigned, vec4*) { return false; }
 bool trilinearQuadCubeAvx2(CubeLevelRgba8, CubeLevelRgba8, int, const int*, const float*, const float*, const float*,
                            unsigned, vec4*) {
   return false;

@@ -10,6 +10,7 @@
 
 #include "texel/math.hpp"
 #include "texel/pipeline/simd.hpp"
+#include "texel/texture/sampler.hpp"
 
 namespace texel::filter {
 
@@ -45,53 +46,60 @@ inline void bilinearQuadRgba8(const uint32_t texels[16], const float a[4], const
   bilinearQuadRgba8Scalar(texels, a, b, lanes, out);
 }
 
-// The whole GL_LINEAR step for a quad on a level whose sides are powers of two, both axes
-// GL_REPEAT: texel coordinates, floors, fractions, wrapping masks, the gather and the filter,
+// Whether the quad kernels below wrap texel coordinates in this mode: all of table 8.20's
+// but GL_CLAMP_TO_BORDER, whose texels outside the level are the border colour.
+inline bool kernelWraps(Wrap mode) { return mode != Wrap::ClampToBorder; }
+
+// The whole GL_LINEAR step for a quad on one level of any size, wrapped in wrapS and wrapT
+// (kernelWraps): texel coordinates, floors, fractions, wrapping, the gather and the filter,
 // four lanes per register — exactly what sample.cpp's scalar loop computes lane by lane
-// (floorToInt, fracOf, wrapTexel's mask, bilinearRgba8). Writes the lanes in `lanes` and
-// returns true, or returns false (nothing written) when a lane's coordinate is outside
-// floorToInt's plain range (|x| >= 2^30 or NaN) or the level has no SIMD version.
+// (floorToInt, fracOf, wrapTexel, bilinearRgba8). Writes the lanes in `lanes` and returns
+// true, or returns false (nothing written) when a lane's coordinate is outside the kernel's
+// range (floorToInt's plain range |x| < 2^30, or 2^22 where wrapping takes a remainder: GL_REPEAT
+// on a side that is not a power of two, and GL_MIRRORED_REPEAT; NaN is outside) or the CPU has
+// no SIMD version.
 // channels: those the format stores (1-4). The others hold 0 and, for alpha, 255 in every
 // texel; they are not filtered but given as filtering them gives: 0, and for alpha the sum
 // of the weights, ((w00 + w10) + w01) + w11, which is what w * (255 / 255) summed is.
-bool bilinearQuadRepeatPow2Avx2(const uint32_t* texels, int width, int height, int channels, const vec2 c[4],
-                                unsigned lanes, vec4 out[4]);
-bool bilinearQuadRepeatPow2Avx512(const uint32_t* texels, int width, int height, int channels, const vec2 c[4],
-                                  unsigned lanes, vec4 out[4]);
+bool bilinearQuadAvx2(const uint32_t* texels, int width, int height, int channels, Wrap wrapS, Wrap wrapT,
+                      const vec2 c[4], unsigned lanes, vec4 out[4]);
+bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int channels, Wrap wrapS, Wrap wrapT,
+                        const vec2 c[4], unsigned lanes, vec4 out[4]);
 
-inline bool bilinearQuadRepeatPow2(const uint32_t* texels, int width, int height, int channels, const vec2 c[4],
-                                   unsigned lanes, vec4 out[4]) {
+inline bool bilinearQuad(const uint32_t* texels, int width, int height, int channels, Wrap wrapS, Wrap wrapT,
+                         const vec2 c[4], unsigned lanes, vec4 out[4]) {
 #if defined(__x86_64__)
   switch (simd::active()) {
-    case simd::Level::AVX512: return bilinearQuadRepeatPow2Avx512(texels, width, height, channels, c, lanes, out);
-    case simd::Level::AVX2: return bilinearQuadRepeatPow2Avx2(texels, width, height, channels, c, lanes, out);
+    case simd::Level::AVX512: return bilinearQuadAvx512(texels, width, height, channels, wrapS, wrapT, c, lanes, out);
+    case simd::Level::AVX2: return bilinearQuadAvx2(texels, width, height, channels, wrapS, wrapT, c, lanes, out);
     case simd::Level::Scalar: break;
   }
 #endif
   return false;  // the scalar loop in sample.cpp is the reference
 }
 
-// GL_LINEAR_MIPMAP_LINEAR's two levels at once (eq. 8.13), both with power-of-two sides and
-// GL_REPEAT on both axes: out[k] = (1 - weight) * bilinear(lower, c[k]) + weight *
-// bilinear(upper, c[k]), the very operations of bilinearQuadRepeatPow2 on each level followed
-// by sample.cpp's blend, but both levels' four footprints run side by side, eight lanes to a
-// 256-bit register. Returns false (nothing written) where bilinearQuadRepeatPow2 would.
+// GL_LINEAR_MIPMAP_LINEAR's two levels at once (eq. 8.13), wrapped in wrapS and wrapT
+// (kernelWraps): out[k] = (1 - weight) * bilinear(lower, c[k]) + weight * bilinear(upper,
+// c[k]), the very operations of bilinearQuad on each level followed by sample.cpp's blend,
+// but both levels' four footprints run side by side, eight lanes to a 256-bit register.
+// Returns false (nothing written) where bilinearQuad would on either level.
 struct LevelRgba8 {
   const uint32_t* texels;
   int width, height;
 };
-// channels: as for bilinearQuadRepeatPow2.
-bool trilinearQuadRepeatPow2Avx2(LevelRgba8 lower, LevelRgba8 upper, int channels, float weight, const vec2 c[4],
-                                 unsigned lanes, vec4 out[4]);
-bool trilinearQuadRepeatPow2Avx512(LevelRgba8 lower, LevelRgba8 upper, int channels, float weight, const vec2 c[4],
-                                   unsigned lanes, vec4 out[4]);
+// channels: as for bilinearQuad.
+bool trilinearQuadAvx2(LevelRgba8 lower, LevelRgba8 upper, int channels, Wrap wrapS, Wrap wrapT, float weight,
+                       const vec2 c[4], unsigned lanes, vec4 out[4]);
+bool trilinearQuadAvx512(LevelRgba8 lower, LevelRgba8 upper, int channels, Wrap wrapS, Wrap wrapT, float weight,
+                         const vec2 c[4], unsigned lanes, vec4 out[4]);
 
-inline bool trilinearQuadRepeatPow2(LevelRgba8 lower, LevelRgba8 upper, int channels, float weight, const vec2 c[4],
-                                    unsigned lanes, vec4 out[4]) {
+inline bool trilinearQuad(LevelRgba8 lower, LevelRgba8 upper, int channels, Wrap wrapS, Wrap wrapT, float weight,
+                          const vec2 c[4], unsigned lanes, vec4 out[4]) {
 #if defined(__x86_64__)
   switch (simd::active()) {
-    case simd::Level::AVX512: return trilinearQuadRepeatPow2Avx512(lower, upper, channels, weight, c, lanes, out);
-    case simd::Level::AVX2: return trilinearQuadRepeatPow2Avx2(lower, upper, channels, weight, c, lanes, out);
+    case simd::Level::AVX512:
+      return trilinearQuadAvx512(lower, upper, channels, wrapS, wrapT, weight, c, lanes, out);
+    case simd::Level::AVX2: return trilinearQuadAvx2(lower, upper, channels, wrapS, wrapT, weight, c, lanes, out);
     case simd::Level::Scalar: break;
   }
 #endif
@@ -103,7 +111,7 @@ inline bool trilinearQuadRepeatPow2(LevelRgba8 lower, LevelRgba8 upper, int chan
 // weight[k] * bilinear(upper, ...), exactly sample.cpp's filterCubeLevel on each level and
 // sampleChosen's blend, eight footprints to a register. Returns false (nothing written) when
 // a running lane's footprint crosses a face edge on either level or its coordinate is out of
-// floorToInt's plain range. channels: as for bilinearQuadRepeatPow2.
+// floorToInt's plain range. channels: as for bilinearQuad.
 struct CubeLevelRgba8 {
   const uint32_t* texels;  // the six faces, face-major
   int size;

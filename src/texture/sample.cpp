@@ -359,15 +359,15 @@ vec4 sample2D(const Texture& tex, const SamplerState& s, vec2 st, vec2 dPdx, vec
 }
 
 // --- the four lanes of a quad at once ------------------------------------------------------
-// One level of an RGBA8 texture without border texels (neither wrap is ClampToBorder) for the
-// lanes in `lanes`: exactly what filterLevel2D<Unorm8> gives each (layer 0, no offset), with
-// the lanes' footprints filtered by one SIMD kernel.
 // GL_REPEAT on both axes of a level whose sides are powers of two: wrapping is a mask.
 bool repeatsPow2(const TextureLevel& l, const SamplerState& s) {
   return s.wrapS == Wrap::Repeat && s.wrapT == Wrap::Repeat && (l.width & (l.width - 1)) == 0 &&
          (l.height & (l.height - 1)) == 0;
 }
 
+// One level of an RGBA8 texture without border texels (neither wrap is ClampToBorder) for the
+// lanes in `lanes`: exactly what filterLevel2D<Unorm8> gives each (layer 0, no offset), with
+// the lanes' footprints filtered by one SIMD kernel.
 // channels: those the format stores (the kernels' shortcut, filter_rgba8.hpp).
 void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, int channels, const vec2 c[4], unsigned lanes,
                      bool linear, vec4 out[4]) {
@@ -384,10 +384,10 @@ void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, int channels,
   }
   uint32_t t[16];
   float a[4], b[4];
+  if (filter::bilinearQuad(texels, l.width, l.height, channels, s.wrapS, s.wrapT, c, lanes, out)) return;
   // GL_REPEAT on sides that are powers of two is a mask (wrapTexel's own shortcut), taken
   // here without the switch for coordinates well inside int's range.
   const bool repeatPow2 = repeatsPow2(l, s);
-  if (repeatPow2 && filter::bilinearQuadRepeatPow2(texels, l.width, l.height, channels, c, lanes, out)) return;
   const unsigned maskX = unsigned(l.width - 1), maskY = unsigned(l.height - 1);
   for (int k = 0; k < 4; ++k) {
     if (!(lanes & (1u << k))) continue;
@@ -421,15 +421,15 @@ void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, int channels,
   filter::bilinearQuadRgba8(t, a, b, lanes, out);
 }
 
-// The common case of sampleQuad2D, decided with a handful of compares: an RGBA8 texture whose
-// levels all have power-of-two sides, GL_REPEAT on both axes, GL_LINEAR_MIPMAP_LINEAR and
-// GL_LINEAR, no anisotropy. The very operations of the general path below (lambda as
-// log2Rho, chooseMip's clamps and eq. 8.13's split), without its per-quad questions. Returns
-// false, having written nothing, for any other texture or sampler.
-[[gnu::always_inline]] inline bool sampleQuadTrilinearPow2(const Texture& tex, const SamplerState& s, const vec2 c[4],
-                                                           float bias, unsigned lanes, vec4 out[4]) {
+// The common case of sampleQuad2D, decided with a handful of compares: an RGBA8 texture,
+// complete, sampled with GL_LINEAR_MIPMAP_LINEAR and GL_LINEAR, wrapped on both axes in any
+// mode but GL_CLAMP_TO_BORDER, without anisotropy. The very operations of the general path
+// below (lambda as log2Rho, chooseMip's clamps and eq. 8.13's split), without its per-quad
+// questions. Returns false, having written nothing, for any other texture or sampler.
+[[gnu::always_inline]] inline bool sampleQuadTrilinear(const Texture& tex, const SamplerState& s, const vec2 c[4],
+                                                       float bias, unsigned lanes, vec4 out[4]) {
   if (!(s.minFilter == MinFilter::LinearMipmapLinear && s.magFilter == MagFilter::Linear &&
-        s.wrapS == Wrap::Repeat && s.wrapT == Wrap::Repeat && !(s.maxAnisotropy > 1.0f) && tex.pow2Levels() &&
+        filter::kernelWraps(s.wrapS) && filter::kernelWraps(s.wrapT) && !(s.maxAnisotropy > 1.0f) &&
         tex.mipmapComplete() && !tex.isFloat() && !tex.isSrgb()))
     return false;
   const int base = tex.baseLevel(), last = tex.lastLevel();
@@ -451,24 +451,21 @@ void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, int channels,
       if (f != 0.0f) {  // eq. 8.13: both levels' footprints in one kernel
         const TextureLevel& lower = tex.levelInUse(level);
         const TextureLevel& upper = tex.levelInUse(level + 1);
-        if (filter::trilinearQuadRepeatPow2({lower.texels.data(), lower.width, lower.height},
-                                            {upper.texels.data(), upper.width, upper.height}, tex.channels(), f, c,
-                                            lanes, out))
-          return true;
-        return false;  // a coordinate beyond the kernel's range: the general path
+        return filter::trilinearQuad({lower.texels.data(), lower.width, lower.height},
+                                     {upper.texels.data(), upper.width, upper.height}, tex.channels(), s.wrapS,
+                                     s.wrapT, f, c, lanes, out);  // false: a coordinate beyond the kernel's range
       }
     }
   }
   const TextureLevel& l = tex.levelInUse(level);  // GL_LINEAR on one level: filterQuadRgba8's kernel
-  if (!filter::bilinearQuadRepeatPow2(l.texels.data(), l.width, l.height, tex.channels(), c, lanes, out))
-    filterQuadRgba8(l, s, tex.channels(), c, lanes, true, out);
+  filterQuadRgba8(l, s, tex.channels(), c, lanes, true, out);
   return true;
 }
 
-// The lanes of a quad: the isotropic lookups share lambda and the levels.
-void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], float bias, unsigned lanes,
-                  vec4 out[4]) {
-  if (sampleQuadTrilinearPow2(tex, s, c, bias, lanes, out)) return;
+// The lanes of a quad: the isotropic lookups share lambda and the levels. Every case but
+// sampleQuadTrilinear's, out of line so that the common case's caller stays small.
+[[gnu::noinline]] void sampleQuad2DGeneral(const Texture& tex, const SamplerState& s, const vec2 c[4], float bias,
+                                           unsigned lanes, vec4 out[4]) {
   const vec2 dPdx = c[1] - c[0], dPdy = c[0] - c[2];
   if (!complete(tex, s)) {
     for (int k = 0; k < 4; ++k) out[k] = kIncomplete;
@@ -490,12 +487,11 @@ void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], fl
   if (!tex.isFloat() && !tex.isSrgb() && s.wrapS != Wrap::ClampToBorder && s.wrapT != Wrap::ClampToBorder) {
     // RGBA8: sampleChosen, four lanes at a time
     const TextureLevel& lower = tex.level(m.level);
-    if (m.next >= 0 && m.linear && repeatsPow2(lower, s)) {  // both levels' footprints at once
+    if (m.next >= 0 && m.linear) {  // both levels' footprints at once
       const TextureLevel& upper = tex.level(m.next);
-      if (repeatsPow2(upper, s) &&
-          filter::trilinearQuadRepeatPow2({lower.texels.data(), lower.width, lower.height},
-                                          {upper.texels.data(), upper.width, upper.height}, tex.channels(), m.weight,
-                                          c, lanes, out))
+      if (filter::trilinearQuad({lower.texels.data(), lower.width, lower.height},
+                                {upper.texels.data(), upper.width, upper.height}, tex.channels(), s.wrapS, s.wrapT,
+                                m.weight, c, lanes, out))
         return;
     }
     filterQuadRgba8(lower, s, tex.channels(), c, lanes, m.linear, out);
@@ -513,6 +509,11 @@ void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], fl
           return filterLevel2D(tex, tex.level(lv), s, decode, c[k], 0, linear, ivec2(0));
         });
   });
+}
+
+void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], float bias, unsigned lanes,
+                  vec4 out[4]) {
+  if (!sampleQuadTrilinear(tex, s, c, bias, lanes, out)) sampleQuad2DGeneral(tex, s, c, bias, lanes, out);
 }
 
 // Scales a derivative by the base level's size in each filtered dimension.
@@ -572,9 +573,14 @@ vec4 sampleCube(const TextureCube& tex, const SamplerState& s, vec3 r, float lam
 // compute (the signs of table 8.19 are multiplications by +-1, as there).
 struct CubeQuadFaces {
   int face[4];
-  float s[4], t[4], lambda[4];
+  float s[4], t[4];
+  float rho2[4];      // cubeLambda's rho^2; lambda is log2Rho of it where |ma| > 0, else 0
+  unsigned positive;  // bit k: lane k's |ma| > 0
+  float lambda(const SamplerState& state, int k) const {
+    return positive & (1u << k) ? log2Rho(state, rho2[k]) : 0.0f;
+  }
 };
-CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const SamplerState& state, const vec3 r[4], vec3 dx, vec3 dy) {
+CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const vec3 r[4], vec3 dx, vec3 dy) {
   using raster::Lanes4;
   using raster::Mask4;
   using raster::select;
@@ -615,14 +621,13 @@ CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const SamplerState& state, c
     const Lanes4 u = (dsc * ma - sc * dma) / denominator * n, v = (dtc * ma - tc * dma) / denominator * n;
     return u * u + v * v;
   };
-  float rho2[4];
-  raster::maxOf(squaredLength(dx), squaredLength(dy)).store(rho2);
-  const unsigned facesPositive = positive.bits(), zBits = zMajor.bits(), yBits = yMajor.bits();
+  raster::maxOf(squaredLength(dx), squaredLength(dy)).store(f.rho2);
+  f.positive = positive.bits();
+  const unsigned zBits = zMajor.bits(), yBits = yMajor.bits();
   const unsigned xp = xPos.bits(), yp = yPos.bits(), zp = zPos.bits();
   for (int k = 0; k < 4; ++k) {
     const unsigned bit = 1u << k;
     f.face[k] = zBits & bit ? (zp & bit ? 4 : 5) : yBits & bit ? (yp & bit ? 2 : 3) : (xp & bit ? 0 : 1);
-    f.lambda[k] = facesPositive & bit ? log2Rho(state, rho2[k]) : 0.0f;
   }
   return f;
 }
@@ -631,14 +636,57 @@ CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const SamplerState& state, c
 // r[0] - r[2], bias): every lane keeps its own lambda (the quotient rule at its direction) and
 // face, but the footprints that lie inside their face — nearly all of them — are filtered four
 // at a time, and what the lanes share (completeness, the decoder, the sampler) is settled once.
-void sampleQuadCube(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, unsigned lanes,
-                    vec4 out[4]) {
-  const vec3 dx = r[1] - r[0], dy = r[0] - r[2];
-  if (tex.isFloat() || tex.isSrgb() || !s.cubeMapSeamless || !complete(tex, s)) {
-    for (int k = 0; k < 4; ++k)
-      if (lanes & (1u << k)) out[k] = textureGrad(tex, s, r[k], dx, dy, bias);
-    return;
-  }
+// The level choice of the common case four lanes at once: GL_LINEAR_MIPMAP_LINEAR with
+// log2Rho's fastlog2, every running lane's rho^2 normal and positive, and every lane's lambda
+// (with the biases, clamped) strictly between 0 and the last level with one whole part and a
+// fraction: then each lane blends levels `level` and `level + 1` by weight[k], what chooseMip
+// gives it, by the same operations. Returns false, having written nothing, otherwise.
+bool sameTrilinearLevels(const TextureCube& tex, const SamplerState& s, const CubeQuadFaces& f, float bias,
+                         unsigned lanes, int& level, float weight[4]) {
+#if defined(__SSE2__)
+  if (lanes == 0 || s.minFilter != MinFilter::LinearMipmapLinear || s.lodLog2 != LodLog2::Llvmpipe ||
+      (f.positive & lanes) != lanes ||
+      !(s.minLod <= s.maxLod))
+    return false;
+  const __m128i bits = _mm_castps_si128(_mm_loadu_ps(f.rho2));
+  const __m128i biased = _mm_srli_epi32(bits, 23);  // the sign bit too: negative rho^2 is >= 256
+  const __m128i normal = _mm_and_si128(_mm_cmpgt_epi32(biased, _mm_setzero_si128()),
+                                       _mm_cmplt_epi32(biased, _mm_set1_epi32(255)));
+  if ((unsigned(_mm_movemask_ps(_mm_castsi128_ps(normal))) & lanes) != lanes) return false;
+  // log2Rho: 0.5 (E + f)
+  const __m128 mantissa = _mm_castsi128_ps(
+      _mm_or_si128(_mm_and_si128(bits, _mm_set1_epi32(0x7fffff)), _mm_set1_epi32(0x3f800000)));
+  const __m128 fraction = _mm_sub_ps(mantissa, _mm_set1_ps(1.0f));
+  __m128 lambda = _mm_mul_ps(_mm_set1_ps(0.5f),
+                             _mm_add_ps(_mm_cvtepi32_ps(_mm_sub_epi32(biased, _mm_set1_epi32(127))), fraction));
+  lambda = _mm_add_ps(_mm_add_ps(lambda, _mm_set1_ps(s.lodBias)), _mm_set1_ps(bias));
+  // chooseMip: NaN is left to it; std::clamp(lambda, minLod, maxLod) with minLod <= maxLod
+  if (unsigned(_mm_movemask_ps(_mm_cmpunord_ps(lambda, lambda))) & lanes) return false;
+  lambda = _mm_min_ps(_mm_max_ps(lambda, _mm_set1_ps(s.minLod)), _mm_set1_ps(s.maxLod));
+  const float top = float(tex.lastLevel() - tex.baseLevel());
+  const __m128i whole = _mm_cvttps_epi32(lambda);
+  const __m128 frac = _mm_sub_ps(lambda, _mm_cvtepi32_ps(whole));
+  const __m128 between = _mm_and_ps(_mm_and_ps(_mm_cmpgt_ps(lambda, _mm_setzero_ps()), _mm_cmplt_ps(lambda, _mm_set1_ps(top))),
+                                    _mm_cmpneq_ps(frac, _mm_setzero_ps()));
+  if ((unsigned(_mm_movemask_ps(between)) & lanes) != lanes) return false;
+  alignas(16) int wholes[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(wholes), whole);
+  const int first = wholes[std::countr_zero(lanes)];
+  const __m128i same = _mm_cmpeq_epi32(whole, _mm_set1_epi32(first));
+  if ((unsigned(_mm_movemask_ps(_mm_castsi128_ps(same))) & lanes) != lanes) return false;
+  level = tex.baseLevel() + first;
+  _mm_storeu_ps(weight, frac);
+  return true;
+#else
+  (void)tex, (void)s, (void)f, (void)bias, (void)lanes, (void)level, (void)weight;
+  return false;
+#endif
+}
+
+// sampleQuadCube's lanes one at a time: each lane's own level choice, the footprints inside
+// their faces still filtered four at a time.
+[[gnu::noinline]] void sampleQuadCubeLaneByLane(const TextureCube& tex, const SamplerState& s, const CubeQuadFaces& faces,
+                                                float bias, unsigned lanes, vec4 out[4]) {
   SamplerState ewaAsTrilinear;  // textureGrad's isotropic stand-in for EWA
   const SamplerState* iso = &s;
   if (s.minFilter == MinFilter::EWA) {
@@ -652,15 +700,14 @@ void sampleQuadCube(const TextureCube& tex, const SamplerState& s, const vec3 r[
   unsigned inside[2] = {0, 0};
   vec4 level[2][4];
   MipChoice m[4];
-  const CubeQuadFaces faces = cubeQuadFaces(tex, s, r, dx, dy);
-  // The common case: every running lane blends the same two levels, GL_LINEAR within them,
-  // and no footprint crosses a face edge: all eight footprints in one kernel.
+  // Every running lane blends the same two levels, GL_LINEAR within them, and no footprint
+  // crosses a face edge: all eight footprints in one kernel.
   float weight[4] = {0, 0, 0, 0};
   int first = -1;
   bool sameLevels = true;
   for (int k = 0; k < 4; ++k) {
     if (!(lanes & (1u << k))) continue;
-    m[k] = chooseMip(tex, *iso, faces.lambda[k] + s.lodBias + bias);
+    m[k] = chooseMip(tex, *iso, faces.lambda(s, k) + s.lodBias + bias);
     weight[k] = m[k].weight;
     sameLevels = sameLevels && m[k].next >= 0 && m[k].linear && (first < 0 || m[k].level == first);
     first = m[k].level;
@@ -704,6 +751,26 @@ void sampleQuadCube(const TextureCube& tex, const SamplerState& s, const vec3 r[
     if (!(lanes & (1u << k))) continue;
     out[k] = m[k].next < 0 ? level[0][k] : (1.0f - m[k].weight) * level[0][k] + m[k].weight * level[1][k];
   }
+}
+
+void sampleQuadCube(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, unsigned lanes,
+                    vec4 out[4]) {
+  const vec3 dx = r[1] - r[0], dy = r[0] - r[2];
+  if (tex.isFloat() || tex.isSrgb() || !s.cubeMapSeamless || !complete(tex, s)) {
+    for (int k = 0; k < 4; ++k)
+      if (lanes & (1u << k)) out[k] = textureGrad(tex, s, r[k], dx, dy, bias);
+    return;
+  }
+  const CubeQuadFaces faces = cubeQuadFaces(tex, r, dx, dy);
+  int level = 0;
+  float weight[4];
+  if (sameTrilinearLevels(tex, s, faces, bias, lanes, level, weight)) {
+    const TextureLevel &lower = tex.levelInUse(level), &upper = tex.levelInUse(level + 1);
+    if (filter::trilinearQuadCube({lower.texels.data(), lower.width}, {upper.texels.data(), upper.width},
+                                  tex.channels(), faces.face, faces.s, faces.t, weight, lanes, out))
+      return;
+  }
+  sampleQuadCubeLaneByLane(tex, s, faces, bias, lanes, out);
 }
 
 template <class T>

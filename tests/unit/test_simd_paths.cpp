@@ -3,6 +3,7 @@
 // exactly what each lane's textureGrad gives.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -106,8 +107,11 @@ TEST(SimdPaths, QuadLookupsEqualEachLanesTextureGrad) {
     for (const Texture2D& tex : textures)
       for (const SamplerState& s : states)
         for (int trial = 0; trial < 40; ++trial) {
-          // Now and then far outside int's range, where the SIMD footprints step aside.
-          const vec2 at = trial % 13 == 5 ? vec2(3.0e9f, coord(rng)) : vec2(coord(rng), coord(rng));
+          // Now and then far outside int's range, where the SIMD footprints step aside, or far
+          // enough out that wrapping's remainder meets large quotients (up to and across the
+          // kernels' 2^22 texels).
+          const vec2 far(std::ldexp(coord(rng), 16), std::ldexp(coord(rng), 17));
+          const vec2 at = trial % 13 == 5 ? vec2(3.0e9f, coord(rng)) : trial % 13 == 9 ? far : vec2(coord(rng), coord(rng));
           const bool magnify = trial % 4 == 0;
           const vec2 dx = magnify ? vec2(tiny(rng), tiny(rng)) : vec2(spread(rng), spread(rng));
           const vec2 dy = magnify ? vec2(tiny(rng), tiny(rng)) : vec2(spread(rng), spread(rng));
@@ -152,7 +156,6 @@ TEST(SimdPaths, QuadLookupsHonourLevelRangeAndLodClamps) {
     for (const Limits& l : limits) {
       tex.setBaseLevel(l.base);
       tex.setMaxLevel(l.max);
-      ASSERT_TRUE(tex.pow2Levels());
       SamplerState s;  // GL_REPEAT, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR
       s.minLod = l.minLod;
       s.maxLod = l.maxLod;
@@ -204,6 +207,17 @@ TEST(SimdPaths, CubeQuadLookupsEqualEachLanesTextureGrad) {
       states.push_back(s);
       s.lodBias = -0.7f;
       states.push_back(s);
+      // The level choice of the common case, decided four lanes at once, honours the LOD
+      // clamps (a range, and one that pins lambda) and the sampler's log2.
+      s.minLod = 0.5f;
+      s.maxLod = 2.25f;
+      states.push_back(s);
+      s.minLod = s.maxLod = 1.5f;
+      states.push_back(s);
+      s.minLod = -1000.0f;
+      s.maxLod = 1000.0f;
+      s.lodLog2 = LodLog2::Exact;
+      states.push_back(s);
     }
   for (simd::Level level : {simd::Level::Scalar, simd::Level::AVX2, simd::Level::AVX512}) {
     if (int(level) > int(simd::supported())) continue;
@@ -232,21 +246,6 @@ TEST(SimdPaths, CubeQuadLookupsEqualEachLanesTextureGrad) {
           }
         }
   }
-}
-
-// pow2Levels: every level sampling may use has power-of-two sides.
-TEST(SimdPaths, Pow2LevelsFollowsTheLevelsInUse) {
-  std::mt19937 rng(3);
-  Texture2D pow2 = randomTexture(rng, 64, 16, InternalFormat::RGBA8);
-  EXPECT_TRUE(pow2.pow2Levels());
-  Texture2D npot = randomTexture(rng, 48, 16, InternalFormat::RGBA8);  // 48, 24, 12, 6, 3, 1
-  EXPECT_FALSE(npot.pow2Levels());
-  npot.setBaseLevel(5);  // only the 1x1 level is left
-  EXPECT_TRUE(npot.pow2Levels());
-  npot.setBaseLevel(4);  // 3x1
-  EXPECT_FALSE(npot.pow2Levels());
-  Texture2D empty;
-  EXPECT_FALSE(empty.pow2Levels());
 }
 
 }  // namespace
