@@ -305,6 +305,22 @@ vec4 ewaLevel(const Texture& tex, const TextureLevel& l, const SamplerState& s, 
 }
 
 // --- 2D and 2D-array lookups: isotropic, anisotropic, EWA -----------------------------------
+// EXT_texture_filter_anisotropic: N probes along the major axis, at lambda = log2(Pmax / N).
+// px2, py2: the squared lengths of the derivatives dPdx, dPdy scaled to the base level.
+struct AnisotropicProbes {
+  int probes;
+  float lambda;
+  vec2 axis;
+  float offset(int i) const { return (float(i) + 1.0f) / float(probes + 1) - 0.5f; }  // along the axis
+};
+AnisotropicProbes anisotropicProbes(const SamplerState& s, float px2, float py2, vec2 dPdx, vec2 dPdy, float bias) {
+  const float pmax = std::sqrt(std::max(px2, py2)), pmin = std::sqrt(std::min(px2, py2));
+  const float n = std::min(std::ceil(pmin > 0.0f ? pmax / pmin : 1e30f), std::floor(std::min(s.maxAnisotropy, 16.0f)));
+  const int probes = std::max(1, int(n));
+  const float lambda = log2Rho(s, (pmax / float(probes)) * (pmax / float(probes))) + s.lodBias + bias;
+  return {probes, lambda, px2 >= py2 ? dPdx : dPdy};
+}
+
 vec4 sample2D(const Texture& tex, const SamplerState& s, vec2 st, vec2 dPdx, vec2 dPdy, float bias, int layer,
               ivec2 offset, bool explicitLod, float lod) {
   if (!complete(tex, s)) return kIncomplete;
@@ -341,18 +357,10 @@ vec4 sample2D(const Texture& tex, const SamplerState& s, vec2 st, vec2 dPdx, vec
       return (1.0f - f) * ewa(d1) + f * ewa(d1 + 1);
     }
     if (minifying && s.maxAnisotropy > 1.0f && usesMipmaps(s.minFilter)) {
-      // EXT_texture_filter_anisotropic: N probes along the major axis at log2(Pmax / N).
-      const float pmax = std::sqrt(std::max(px2, py2)), pmin = std::sqrt(std::min(px2, py2));
-      const float n = std::min(std::ceil(pmin > 0.0f ? pmax / pmin : 1e30f), std::floor(std::min(s.maxAnisotropy, 16.0f)));
-      const int probes = std::max(1, int(n));
-      const float lambda = log2Rho(s, (pmax / float(probes)) * (pmax / float(probes))) + s.lodBias + bias;
-      const vec2 axis = px2 >= py2 ? dPdx : dPdy;
+      const AnisotropicProbes a = anisotropicProbes(s, px2, py2, dPdx, dPdy, bias);
       vec4 sum(0);
-      for (int i = 0; i < probes; ++i) {
-        const float t = (float(i) + 1.0f) / float(probes + 1) - 0.5f;
-        sum += sampleMipmapped(tex, s, lambda, level(st + axis * t));
-      }
-      return sum / float(probes);
+      for (int i = 0; i < a.probes; ++i) sum += sampleMipmapped(tex, s, a.lambda, level(st + a.axis * a.offset(i)));
+      return sum / float(a.probes);
     }
     return sampleMipmapped(tex, s, lambdaIso, level(st));
   });
@@ -421,6 +429,27 @@ void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, int channels,
   filter::bilinearQuadRgba8(t, a, b, lanes, out);
 }
 
+// sampleChosen for the lanes of a quad on an RGBA8 texture without border texels (neither
+// wrap is GL_CLAMP_TO_BORDER): both levels' footprints in one kernel where it can, else each
+// level's four at a time, blended as sampleChosen blends.
+void sampleChosenQuadRgba8(const Texture& tex, const SamplerState& s, const MipChoice& m, const vec2 c[4],
+                           unsigned lanes, vec4 out[4]) {
+  const TextureLevel& lower = tex.level(m.level);
+  if (m.next >= 0 && m.linear) {
+    const TextureLevel& upper = tex.level(m.next);
+    if (filter::trilinearQuad({lower.texels.data(), lower.width, lower.height},
+                              {upper.texels.data(), upper.width, upper.height}, tex.channels(), s.wrapS, s.wrapT,
+                              m.weight, c, lanes, out))
+      return;
+  }
+  filterQuadRgba8(lower, s, tex.channels(), c, lanes, m.linear, out);
+  if (m.next < 0) return;
+  vec4 next[4];
+  filterQuadRgba8(tex.level(m.next), s, tex.channels(), c, lanes, m.linear, next);
+  for (int k = 0; k < 4; ++k)
+    if (lanes & (1u << k)) out[k] = (1.0f - m.weight) * out[k] + m.weight * next[k];
+}
+
 // The common case of sampleQuad2D, decided with a handful of compares: an RGBA8 texture,
 // complete, sampled with GL_LINEAR_MIPMAP_LINEAR and GL_LINEAR, wrapped on both axes in any
 // mode but GL_CLAMP_TO_BORDER, without anisotropy. The very operations of the general path
@@ -478,30 +507,33 @@ void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, int channels,
   const float px2 = dot(dx, dx), py2 = dot(dy, dy);
   const float lambdaIso = log2Rho(s, std::max(px2, py2)) + s.lodBias + bias;
   const bool minifying = std::clamp(lambdaIso, s.minLod, s.maxLod) > 0.0f;
-  if (minifying && (s.minFilter == MinFilter::EWA || (s.maxAnisotropy > 1.0f && usesMipmaps(s.minFilter)))) {
+  const bool rgba8 = !tex.isFloat() && !tex.isSrgb() && s.wrapS != Wrap::ClampToBorder && s.wrapT != Wrap::ClampToBorder;
+  const bool anisotropic = minifying && s.minFilter != MinFilter::EWA && s.maxAnisotropy > 1.0f && usesMipmaps(s.minFilter);
+  if (anisotropic && rgba8) {
+    // sample2D's probes: the lanes share the derivatives, so the probes' count, lambda and
+    // axis, and each probe is a quad lookup; summed and divided as sample2D does.
+    const AnisotropicProbes a = anisotropicProbes(s, px2, py2, dPdx, dPdy, bias);
+    const MipChoice m = chooseMip(tex, s, a.lambda);
+    vec4 sum[4] = {vec4(0), vec4(0), vec4(0), vec4(0)};
+    for (int i = 0; i < a.probes; ++i) {
+      const vec2 shift = a.axis * a.offset(i);
+      const vec2 at[4] = {c[0] + shift, c[1] + shift, c[2] + shift, c[3] + shift};
+      vec4 probe[4];
+      sampleChosenQuadRgba8(tex, s, m, at, lanes, probe);
+      for (int k = 0; k < 4; ++k)
+        if (lanes & (1u << k)) sum[k] += probe[k];
+    }
+    for (int k = 0; k < 4; ++k)
+      if (lanes & (1u << k)) out[k] = sum[k] / float(a.probes);
+    return;
+  }
+  if (minifying && (s.minFilter == MinFilter::EWA || anisotropic)) {
     for (int k = 0; k < 4; ++k)  // footprints of their own: lane by lane
       if (lanes & (1u << k)) out[k] = sample2D(tex, s, c[k], dPdx, dPdy, bias, 0, ivec2(0), false, 0.0f);
     return;
   }
   const MipChoice m = chooseMip(tex, s, lambdaIso);
-  if (!tex.isFloat() && !tex.isSrgb() && s.wrapS != Wrap::ClampToBorder && s.wrapT != Wrap::ClampToBorder) {
-    // RGBA8: sampleChosen, four lanes at a time
-    const TextureLevel& lower = tex.level(m.level);
-    if (m.next >= 0 && m.linear) {  // both levels' footprints at once
-      const TextureLevel& upper = tex.level(m.next);
-      if (filter::trilinearQuad({lower.texels.data(), lower.width, lower.height},
-                                {upper.texels.data(), upper.width, upper.height}, tex.channels(), s.wrapS, s.wrapT,
-                                m.weight, c, lanes, out))
-        return;
-    }
-    filterQuadRgba8(lower, s, tex.channels(), c, lanes, m.linear, out);
-    if (m.next < 0) return;
-    vec4 next[4];
-    filterQuadRgba8(tex.level(m.next), s, tex.channels(), c, lanes, m.linear, next);
-    for (int k = 0; k < 4; ++k)
-      if (lanes & (1u << k)) out[k] = (1.0f - m.weight) * out[k] + m.weight * next[k];
-    return;
-  }
+  if (rgba8) return sampleChosenQuadRgba8(tex, s, m, c, lanes, out);
   withDecoder(tex, [&](const auto& decode) {
     for (int k = 0; k < 4; ++k)
       if (lanes & (1u << k))
