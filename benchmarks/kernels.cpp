@@ -203,6 +203,33 @@ void BM_SampleCube(benchmark::State& state) {
 }
 BENCHMARK(BM_SampleCube);
 
+// Quads of directions sweeping round a cube map (textureQuad, as texture() in a quad form),
+// with GL_TEXTURE_CUBE_MAP_SEAMLESS on (arg 1) and off (arg 0, GL's default).
+void BM_SampleCubeQuad(benchmark::State& state) {
+  std::vector<vec4> rgba(6 * 128 * 128, vec4(0.5f, 0.25f, 0.75f, 1.0f));
+  TextureCube cube;
+  cube.setLevel(0, 128, rgba);
+  cube.generateMipmaps();
+  SamplerState s;
+  s.cubeMapSeamless = state.range(0) != 0;
+  const vec3 dx(0.006f, 0, 0), dy(0, 0.006f, 0);
+  for (auto _ : state) {
+    vec4 sum(0);
+    for (int q = 0; q < 1024; ++q) {
+      const float a = float(q) * 0.0061f;
+      const vec3 r(std::cos(a), 0.3f, std::sin(a));
+      const vec3 c[4] = {r, r + dx, r - dy, r + dx - dy};
+      vec4 out[4];
+      textureQuad(cube, s, c, 0.0f, out);
+      sum += out[0] + out[1] + out[2] + out[3];
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * 4096);
+  state.SetLabel(std::string(s.cubeMapSeamless ? "seamless " : "per face ") + simd::name(simd::active()));
+}
+BENCHMARK(BM_SampleCubeQuad)->Arg(0)->Arg(1);
+
 }  // namespace
 }  // namespace texel
 

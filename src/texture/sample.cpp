@@ -664,10 +664,6 @@ CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const vec3 r[4], vec3 dx, ve
   return f;
 }
 
-// The lanes of a quad on an RGBA8 cube map, each exactly textureGrad(tex, s, r[k], r[1] - r[0],
-// r[0] - r[2], bias): every lane keeps its own lambda (the quotient rule at its direction) and
-// face, but the footprints that lie inside their face — nearly all of them — are filtered four
-// at a time, and what the lanes share (completeness, the decoder, the sampler) is settled once.
 // The level choice of the common case four lanes at once: GL_LINEAR_MIPMAP_LINEAR with
 // log2Rho's fastlog2, every running lane's rho^2 normal and positive, and every lane's lambda
 // (with the biases, clamped) strictly between 0 and the last level with one whole part and a
@@ -785,10 +781,16 @@ bool sameTrilinearLevels(const TextureCube& tex, const SamplerState& s, const Cu
   }
 }
 
+// The lanes of a quad on an RGBA8 cube map, each exactly textureGrad(tex, s, r[k], r[1] - r[0],
+// r[0] - r[2], bias): every lane keeps its own lambda (the quotient rule at its direction) and
+// face, but the footprints that lie inside their face — nearly all of them — are filtered four
+// at a time, and what the lanes share (completeness, the decoder, the sampler) is settled once.
+// Inside a face, GL_TEXTURE_CUBE_MAP_SEAMLESS changes nothing; at its edges filterCubeLevel
+// follows it.
 void sampleQuadCube(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, unsigned lanes,
                     vec4 out[4]) {
   const vec3 dx = r[1] - r[0], dy = r[0] - r[2];
-  if (tex.isFloat() || tex.isSrgb() || !s.cubeMapSeamless || !complete(tex, s)) {
+  if (tex.isFloat() || tex.isSrgb() || !complete(tex, s)) {
     for (int k = 0; k < 4; ++k)
       if (lanes & (1u << k)) out[k] = textureGrad(tex, s, r[k], dx, dy, bias);
     return;

@@ -218,6 +218,12 @@ TEST(SimdPaths, CubeQuadLookupsEqualEachLanesTextureGrad) {
       s.maxLod = 1000.0f;
       s.lodLog2 = LodLog2::Exact;
       states.push_back(s);
+      if (!seamless) {  // each face alone: the wrap modes decide at its edges
+        s.lodLog2 = LodLog2::Llvmpipe;
+        s.wrapS = Wrap::Repeat;
+        s.wrapT = Wrap::ClampToBorder;
+        states.push_back(s);
+      }
     }
   for (simd::Level level : {simd::Level::Scalar, simd::Level::AVX2, simd::Level::AVX512}) {
     if (int(level) > int(simd::supported())) continue;
