@@ -78,11 +78,6 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) void bilinearQuadRgba8Avx51
 // step each way makes the remainder exact.
 constexpr float kRemainderRange = 4194304.0f;  // 2^22
 
-// Whether wrapping a side of n texels in `mode` takes the remainder.
-inline bool takesRemainder(Wrap mode, int n) {
-  return mode == Wrap::MirroredRepeat || (mode == Wrap::Repeat && (n & (n - 1)) != 0);
-}
-
 // i mod n in [0, n), n > 0 (invN = 1 / n), for |i| <= 2^22.
 [[gnu::always_inline]] __attribute__((target("avx2"))) inline __m128i remainder4(__m128i i, __m128i n, __m128 invN) {
   const __m128i q = _mm_cvttps_epi32(_mm_floor_ps(_mm_mul_ps(_mm_cvtepi32_ps(i), invN)));
@@ -100,42 +95,62 @@ inline bool takesRemainder(Wrap mode, int n) {
 // One axis of a kernel's levels: each lane's side n, and what wrapping it needs.
 struct WrapAxis4 {
   Wrap mode;
-  bool pow2;       // every lane's n is a power of two
+  bool remainder;   // wrapping takes the remainder: GL_MIRRORED_REPEAT, or GL_REPEAT on a side not a power of two
   __m128i n, last;  // n, n - 1
-  __m128i period;   // 2 n (GL_MIRRORED_REPEAT)
-  __m128 inverse;   // 1 / n, or 1 / (2 n) for GL_MIRRORED_REPEAT
+  __m128i period;   // 2 n, for GL_MIRRORED_REPEAT
+  __m128 inverse;   // 1 / n, or 1 / (2 n) for GL_MIRRORED_REPEAT; 0 without a remainder
 };
 struct WrapAxis8 {  // lanes 0-3 on the lower level, 4-7 on the upper
   Wrap mode;
-  bool pow2;
+  bool remainder;
   __m256i n, last, period;
   __m256 inverse;
 };
 
+// Whether wrapping sides that are all powers of two (pow2) or not in `mode` takes a remainder.
+inline bool takesRemainder(Wrap mode, bool pow2) {
+  return mode == Wrap::MirroredRepeat || (mode == Wrap::Repeat && !pow2);
+}
+
 [[gnu::always_inline]] __attribute__((target("avx2"))) inline WrapAxis4 wrapAxis4(Wrap mode, int n) {
-  const bool mirrored = mode == Wrap::MirroredRepeat;
-  return {mode, (n & (n - 1)) == 0, _mm_set1_epi32(n), _mm_set1_epi32(n - 1), _mm_set1_epi32(2 * n),
-          _mm_set1_ps(1.0f / float(mirrored ? 2 * n : n))};
+  WrapAxis4 a{mode, takesRemainder(mode, isPow2(n)), _mm_set1_epi32(n), _mm_set1_epi32(n - 1), _mm_setzero_si128(),
+              _mm_setzero_ps()};
+  if (a.remainder) {
+    const int divisor = mode == Wrap::MirroredRepeat ? 2 * n : n;
+    a.period = _mm_set1_epi32(2 * n);
+    a.inverse = _mm_set1_ps(1.0f / float(divisor));
+  }
+  return a;
 }
 [[gnu::always_inline]] __attribute__((target("avx2"))) inline __m256i halves(int lower, int upper) {
   return _mm256_setr_epi32(lower, lower, lower, lower, upper, upper, upper, upper);
 }
 // Lanes 0-3 on a level of side nLower, 4-7 on one of side nUpper.
 [[gnu::always_inline]] __attribute__((target("avx2"))) inline WrapAxis8 wrapAxis8(Wrap mode, int nLower, int nUpper) {
-  const bool mirrored = mode == Wrap::MirroredRepeat;
-  const float il = 1.0f / float(mirrored ? 2 * nLower : nLower), iu = 1.0f / float(mirrored ? 2 * nUpper : nUpper);
-  return {mode,
-          (nLower & (nLower - 1)) == 0 && (nUpper & (nUpper - 1)) == 0,
-          halves(nLower, nUpper),
-          halves(nLower - 1, nUpper - 1),
-          halves(2 * nLower, 2 * nUpper),
-          _mm256_setr_ps(il, il, il, il, iu, iu, iu, iu)};
+  WrapAxis8 a{mode, takesRemainder(mode, isPow2(nLower) && isPow2(nUpper)),
+              halves(nLower, nUpper), halves(nLower - 1, nUpper - 1), _mm256_setzero_si256(), _mm256_setzero_ps()};
+  if (a.remainder) {
+    const int k = mode == Wrap::MirroredRepeat ? 2 : 1;
+    const float il = 1.0f / float(k * nLower), iu = 1.0f / float(k * nUpper);
+    a.period = halves(2 * nLower, 2 * nUpper);
+    a.inverse = _mm256_setr_ps(il, il, il, il, iu, iu, iu, iu);
+  }
+  return a;
 }
 
+// The common case's axes: GL_REPEAT on sides that are all powers of two, a mask. Built from
+// constants, so that the kernels compiled for it fold every question of wrapTexels away.
+[[gnu::always_inline]] __attribute__((target("avx2"))) inline WrapAxis4 repeatPow2Axis4(int n) {
+  return {Wrap::Repeat, false, _mm_set1_epi32(n), _mm_set1_epi32(n - 1), _mm_setzero_si128(), _mm_setzero_ps()};
+}
+[[gnu::always_inline]] __attribute__((target("avx2"))) inline WrapAxis8 repeatPow2Axis8(int nLower, int nUpper) {
+  return {Wrap::Repeat, false, halves(nLower, nUpper), halves(nLower - 1, nUpper - 1), _mm256_setzero_si256(),
+          _mm256_setzero_ps()};
+}
 // wrapTexel(a.mode, i, n) on every lane.
 [[gnu::always_inline]] __attribute__((target("avx2"))) inline __m128i wrapTexels(const WrapAxis4& a, __m128i i) {
   switch (a.mode) {
-    case Wrap::Repeat: return a.pow2 ? _mm_and_si128(i, a.last) : remainder4(i, a.n, a.inverse);
+    case Wrap::Repeat: return a.remainder ? remainder4(i, a.n, a.inverse) : _mm_and_si128(i, a.last);
     case Wrap::MirroredRepeat: {  // m = i mod 2n; m < n ? m : 2n - 1 - m
       const __m128i m = remainder4(i, a.period, a.inverse);
       const __m128i mirrored = _mm_sub_epi32(_mm_sub_epi32(a.period, _mm_set1_epi32(1)), m);
@@ -149,7 +164,7 @@ struct WrapAxis8 {  // lanes 0-3 on the lower level, 4-7 on the upper
 }
 [[gnu::always_inline]] __attribute__((target("avx2"))) inline __m256i wrapTexels(const WrapAxis8& a, __m256i i) {
   switch (a.mode) {
-    case Wrap::Repeat: return a.pow2 ? _mm256_and_si256(i, a.last) : remainder8(i, a.n, a.inverse);
+    case Wrap::Repeat: return a.remainder ? remainder8(i, a.n, a.inverse) : _mm256_and_si256(i, a.last);
     case Wrap::MirroredRepeat: {
       const __m256i m = remainder8(i, a.period, a.inverse);
       const __m256i mirrored = _mm256_sub_epi32(_mm256_sub_epi32(a.period, _mm256_set1_epi32(1)), m);
@@ -169,13 +184,15 @@ struct WrapAxis8 {  // lanes 0-3 on the lower level, 4-7 on the upper
   const __m128 y0 = _mm_sub_ps(_mm_mul_ps(cy, _mm_set1_ps(float(height))), half);                             \
   /* floorToInt's range, |x| < 2^30 (false for NaN), or the remainder's, on every lane that runs; */         \
   /* the lanes that do not run and lie outside it are moved to 0, so that every index is a texel */           \
-  const WrapAxis4 wrapX = wrapAxis4(wrapS, width), wrapY = wrapAxis4(wrapT, height);                          \
-  const bool remainders = takesRemainder(wrapS, width) || takesRemainder(wrapT, height);                      \
+  const WrapAxis4 wrapX = RepeatPow2 ? repeatPow2Axis4(width) : wrapAxis4(wrap.s, width);                     \
+  const WrapAxis4 wrapY = RepeatPow2 ? repeatPow2Axis4(height) : wrapAxis4(wrap.t, height);                   \
+  const bool remainders = wrapX.remainder || wrapY.remainder;                                                 \
   const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));                                        \
   const __m128 range = _mm_set1_ps(remainders ? kRemainderRange : 1073741824.0f);                             \
   const __m128 inside = _mm_and_ps(_mm_cmplt_ps(_mm_and_ps(x0, absMask), range), _mm_cmplt_ps(_mm_and_ps(y0, absMask), range)); \
   if ((unsigned(_mm_movemask_ps(inside)) & lanes) != lanes) return false;                                      \
-  const __m128 x = _mm_and_ps(x0, inside), y = _mm_and_ps(y0, inside);                                        \
+  /* (a mask makes any index a texel) */                                                                      \
+  const __m128 x = RepeatPow2 ? x0 : _mm_and_ps(x0, inside), y = RepeatPow2 ? y0 : _mm_and_ps(y0, inside);    \
   /* floor: truncate, then step down where that went up (x < float(int(x))) */                               \
   const __m128i tx = _mm_cvttps_epi32(x), ty = _mm_cvttps_epi32(y);                                           \
   const __m128i i0 = _mm_add_epi32(tx, _mm_castps_si128(_mm_cmplt_ps(x, _mm_cvtepi32_ps(tx))));               \
@@ -233,39 +250,44 @@ struct WrapAxis8 {  // lanes 0-3 on the lower level, 4-7 on the upper
     if (lanes & (1u << l)) _mm_storeu_ps(&out[l].x, ch[l]);                                                   \
   return true;
 
-// C: the channels the format stores (filter_rgba8.hpp).
-template <int C>
-__attribute__((target("avx2"))) bool bilinearQuadAvx2C(const uint32_t* texels, int width, int height, Wrap wrapS,
-                                                        Wrap wrapT, const vec2 c[4], unsigned lanes, vec4 out[4]) {
+// C: the channels the format stores (filter_rgba8.hpp); RepeatPow2: both axes GL_REPEAT on
+// sides that are powers of two (repeatsPow2), compiled apart so that it pays nothing for
+// the other modes.
+template <int C, bool RepeatPow2>
+__attribute__((target("avx2"))) bool bilinearQuadAvx2C(const uint32_t* texels, int width, int height, const vec2 c[4],
+                                                        unsigned lanes, vec4 out[4], QuadWrap wrap) {
   TEXEL_BILINEAR_QUAD
 }
 
-template <int C>
+template <int C, bool RepeatPow2>
 __attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadAvx512C(const uint32_t* texels, int width,
-                                                                                int height, Wrap wrapS, Wrap wrapT,
-                                                                                const vec2 c[4], unsigned lanes,
-                                                                                vec4 out[4]) {
+                                                                                int height, const vec2 c[4],
+                                                                                unsigned lanes, vec4 out[4],
+                                                                                QuadWrap wrap) {
   TEXEL_BILINEAR_QUAD
 }
 
-bool bilinearQuadAvx2(const uint32_t* texels, int width, int height, int channels, Wrap wrapS, Wrap wrapT,
-                      const vec2 c[4], unsigned lanes, vec4 out[4]) {
-  switch (channels) {
-    case 1: return bilinearQuadAvx2C<1>(texels, width, height, wrapS, wrapT, c, lanes, out);
-    case 2: return bilinearQuadAvx2C<2>(texels, width, height, wrapS, wrapT, c, lanes, out);
-    case 3: return bilinearQuadAvx2C<3>(texels, width, height, wrapS, wrapT, c, lanes, out);
-    default: return bilinearQuadAvx2C<4>(texels, width, height, wrapS, wrapT, c, lanes, out);
+// The kernel for the format's channels and the wrap case: Kernel<C, RepeatPow2>(args...).
+#define TEXEL_KERNEL_FOR(Kernel, channels, repeatPow2, ...)                                                    \
+  switch ((channels) * 2 + ((repeatPow2) ? 1 : 0)) {                                                           \
+    case 2: return Kernel<1, false>(__VA_ARGS__);                                                             \
+    case 3: return Kernel<1, true>(__VA_ARGS__);                                                              \
+    case 4: return Kernel<2, false>(__VA_ARGS__);                                                             \
+    case 5: return Kernel<2, true>(__VA_ARGS__);                                                              \
+    case 6: return Kernel<3, false>(__VA_ARGS__);                                                             \
+    case 7: return Kernel<3, true>(__VA_ARGS__);                                                              \
+    case 9: return Kernel<4, true>(__VA_ARGS__);                                                              \
+    default: return Kernel<4, false>(__VA_ARGS__);                                                            \
   }
+
+bool bilinearQuadAvx2(const uint32_t* texels, int width, int height, int channels, QuadWrap wrap, const vec2 c[4],
+                      unsigned lanes, vec4 out[4]) {
+  TEXEL_KERNEL_FOR(bilinearQuadAvx2C, channels, wrap.repeatPow2, texels, width, height, c, lanes, out, wrap)
 }
 
-bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int channels, Wrap wrapS, Wrap wrapT,
-                        const vec2 c[4], unsigned lanes, vec4 out[4]) {
-  switch (channels) {
-    case 1: return bilinearQuadAvx512C<1>(texels, width, height, wrapS, wrapT, c, lanes, out);
-    case 2: return bilinearQuadAvx512C<2>(texels, width, height, wrapS, wrapT, c, lanes, out);
-    case 3: return bilinearQuadAvx512C<3>(texels, width, height, wrapS, wrapT, c, lanes, out);
-    default: return bilinearQuadAvx512C<4>(texels, width, height, wrapS, wrapT, c, lanes, out);
-  }
+bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int channels, QuadWrap wrap, const vec2 c[4],
+                        unsigned lanes, vec4 out[4]) {
+  TEXEL_KERNEL_FOR(bilinearQuadAvx512C, channels, wrap.repeatPow2, texels, width, height, c, lanes, out, wrap)
 }
 
 #undef TEXEL_BILINEAR_QUAD
@@ -338,17 +360,18 @@ bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int chann
   const __m256 y0 = _mm256_sub_ps(_mm256_mul_ps(cy, _mm256_setr_ps(hl, hl, hl, hl, hu, hu, hu, hu)), half);   \
   /* floorToInt's range, |x| < 2^30 (false for NaN), or the remainder's, on every lane that runs, on */       \
   /* both levels; the lanes that do not run and lie outside it are moved to 0 */                              \
-  const WrapAxis8 wrapX = wrapAxis8(wrapS, lower.width, upper.width);                                         \
-  const WrapAxis8 wrapY = wrapAxis8(wrapT, lower.height, upper.height);                                       \
-  const bool remainders = takesRemainder(wrapS, lower.width) || takesRemainder(wrapS, upper.width) ||          \
-                          takesRemainder(wrapT, lower.height) || takesRemainder(wrapT, upper.height);          \
+  const WrapAxis8 wrapX = RepeatPow2 ? repeatPow2Axis8(lower.width, upper.width)                             \
+                                     : wrapAxis8(wrap.s, lower.width, upper.width);                            \
+  const WrapAxis8 wrapY = RepeatPow2 ? repeatPow2Axis8(lower.height, upper.height)                           \
+                                     : wrapAxis8(wrap.t, lower.height, upper.height);                          \
+  const bool remainders = wrapX.remainder || wrapY.remainder;                                                 \
   const __m256 absMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));                                  \
   const __m256 range = _mm256_set1_ps(remainders ? kRemainderRange : 1073741824.0f);                          \
   const __m256 inside = _mm256_and_ps(_mm256_cmp_ps(_mm256_and_ps(x0, absMask), range, _CMP_LT_OQ),            \
                                       _mm256_cmp_ps(_mm256_and_ps(y0, absMask), range, _CMP_LT_OQ));           \
   const unsigned both = (lanes & 0xfu) | (lanes & 0xfu) << 4;                                                 \
   if ((unsigned(_mm256_movemask_ps(inside)) & both) != both) return false;                                     \
-  const __m256 x = _mm256_and_ps(x0, inside), y = _mm256_and_ps(y0, inside);                                  \
+  const __m256 x = RepeatPow2 ? x0 : _mm256_and_ps(x0, inside), y = RepeatPow2 ? y0 : _mm256_and_ps(y0, inside); \
   /* floor: truncate, then step down where that went up */                                                    \
   const __m256i tx = _mm256_cvttps_epi32(x), ty = _mm256_cvttps_epi32(y);                                     \
   const __m256i i0 = _mm256_add_epi32(tx, _mm256_castps_si256(_mm256_cmp_ps(x, _mm256_cvtepi32_ps(tx), _CMP_LT_OQ))); \
@@ -381,41 +404,32 @@ bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int chann
   const __m128 wLower = _mm_set1_ps(1.0f - weight), wUpper = _mm_set1_ps(weight);                             \
   TEXEL_TRILINEAR_FILTER_AND_BLEND
 
-template <int C>
-__attribute__((target("avx2"))) bool trilinearQuadAvx2C(LevelRgba8 lower, LevelRgba8 upper, Wrap wrapS, Wrap wrapT,
-                                                         float weight, const vec2 c[4], unsigned lanes, vec4 out[4]) {
+template <int C, bool RepeatPow2>
+__attribute__((target("avx2"))) bool trilinearQuadAvx2C(LevelRgba8 lower, LevelRgba8 upper, float weight,
+                                                         const vec2 c[4], unsigned lanes, vec4 out[4], QuadWrap wrap) {
   TEXEL_TRILINEAR_QUAD
 }
 
-template <int C>
+template <int C, bool RepeatPow2>
 __attribute__((target("avx512f,avx512bw,avx512vl"))) bool trilinearQuadAvx512C(LevelRgba8 lower, LevelRgba8 upper,
-                                                                                 Wrap wrapS, Wrap wrapT, float weight,
-                                                                                 const vec2 c[4], unsigned lanes,
-                                                                                 vec4 out[4]) {
+                                                                                 float weight, const vec2 c[4],
+                                                                                 unsigned lanes, vec4 out[4],
+                                                                                 QuadWrap wrap) {
   TEXEL_TRILINEAR_QUAD
 }
 
-bool trilinearQuadAvx2(LevelRgba8 lower, LevelRgba8 upper, int channels, Wrap wrapS, Wrap wrapT, float weight,
-                       const vec2 c[4], unsigned lanes, vec4 out[4]) {
-  switch (channels) {
-    case 1: return trilinearQuadAvx2C<1>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
-    case 2: return trilinearQuadAvx2C<2>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
-    case 3: return trilinearQuadAvx2C<3>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
-    default: return trilinearQuadAvx2C<4>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
-  }
+bool trilinearQuadAvx2(LevelRgba8 lower, LevelRgba8 upper, int channels, QuadWrap wrap, float weight, const vec2 c[4],
+                       unsigned lanes, vec4 out[4]) {
+  TEXEL_KERNEL_FOR(trilinearQuadAvx2C, channels, wrap.repeatPow2, lower, upper, weight, c, lanes, out, wrap)
 }
 
-bool trilinearQuadAvx512(LevelRgba8 lower, LevelRgba8 upper, int channels, Wrap wrapS, Wrap wrapT, float weight,
+bool trilinearQuadAvx512(LevelRgba8 lower, LevelRgba8 upper, int channels, QuadWrap wrap, float weight,
                          const vec2 c[4], unsigned lanes, vec4 out[4]) {
-  switch (channels) {
-    case 1: return trilinearQuadAvx512C<1>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
-    case 2: return trilinearQuadAvx512C<2>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
-    case 3: return trilinearQuadAvx512C<3>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
-    default: return trilinearQuadAvx512C<4>(lower, upper, wrapS, wrapT, weight, c, lanes, out);
-  }
+  TEXEL_KERNEL_FOR(trilinearQuadAvx512C, channels, wrap.repeatPow2, lower, upper, weight, c, lanes, out, wrap)
 }
 
 #undef TEXEL_TRILINEAR_QUAD
+#undef TEXEL_KERNEL_FOR
 
 // The body of trilinearQuadCube for both AVX targets: lanes 0-3 are the quad's lanes on the
 // lower level, 4-7 on the upper; a lane's texel (i, j) on its face is texel
@@ -505,10 +519,10 @@ bool trilinearQuadCubeAvx512(CubeLevelRgba8 lower, CubeLevelRgba8 upper, int cha
 
 #else
 
-bool bilinearQuadAvx2(const uint32_t*, int, int, int, Wrap, Wrap, const vec2*, unsigned, vec4*) { return false; }
-bool bilinearQuadAvx512(const uint32_t*, int, int, int, Wrap, Wrap, const vec2*, unsigned, vec4*) { return false; }
-bool trilinearQuadAvx2(LevelRgba8, LevelRgba8, int, Wrap, Wrap, float, const vec2*, unsigned, vec4*) { return false; }
-bool trilinearQuadAvx512(LevelRgba8, LevelRgba8, int, Wrap, Wrap, float, const vec2*, unsigned, vec4*) { return false; }
+bool bilinearQuadAvx2(const uint32_t*, int, int, int, QuadWrap, const vec2*, unsigned, vec4*) { return false; }
+bool bilinearQuadAvx512(const uint32_t*, int, int, int, QuadWrap, const vec2*, unsigned, vec4*) { return false; }
+bool trilinearQuadAvx2(LevelRgba8, LevelRgba8, int, QuadWrap, float, const vec2*, unsigned, vec4*) { return false; }
+bool trilinearQuadAvx512(LevelRgba8, LevelRgba8, int, QuadWrap, float, const vec2*, unsigned, vec4*) { return false; }
 bool trilinearQuadCubeAvx2(CubeLevelRgba8, CubeLevelRgba8, int, const int*, const float*, const float*, const float*,
                            unsigned, vec4*) {
   return false;

@@ -50,8 +50,19 @@ inline void bilinearQuadRgba8(const uint32_t texels[16], const float a[4], const
 // but GL_CLAMP_TO_BORDER, whose texels outside the level are the border colour.
 inline bool kernelWraps(Wrap mode) { return mode != Wrap::ClampToBorder; }
 
-// The whole GL_LINEAR step for a quad on one level of any size, wrapped in wrapS and wrapT
-// (kernelWraps): texel coordinates, floors, fractions, wrapping, the gather and the filter,
+// How a quad kernel wraps: the modes of s and t (kernelWraps), and whether both are
+// GL_REPEAT on levels whose sides are all powers of two — the common case, a mask, for which
+// the kernels are compiled apart (the caller knows it for free: Texture::pow2Levels()).
+struct QuadWrap {
+  Wrap s, t;
+  bool repeatPow2;
+};
+inline bool isPow2(int n) { return (n & (n - 1)) == 0; }
+inline QuadWrap quadWrap(Wrap s, Wrap t, bool pow2) {
+  return {s, t, s == Wrap::Repeat && t == Wrap::Repeat && pow2};
+}
+
+// The whole GL_LINEAR step for a quad on one level of any size, wrapped as `wrap` says: texel coordinates, floors, fractions, wrapping, the gather and the filter,
 // four lanes per register — exactly what sample.cpp's scalar loop computes lane by lane
 // (floorToInt, fracOf, wrapTexel, bilinearRgba8). Writes the lanes in `lanes` and returns
 // true, or returns false (nothing written) when a lane's coordinate is outside the kernel's
@@ -61,25 +72,24 @@ inline bool kernelWraps(Wrap mode) { return mode != Wrap::ClampToBorder; }
 // channels: those the format stores (1-4). The others hold 0 and, for alpha, 255 in every
 // texel; they are not filtered but given as filtering them gives: 0, and for alpha the sum
 // of the weights, ((w00 + w10) + w01) + w11, which is what w * (255 / 255) summed is.
-bool bilinearQuadAvx2(const uint32_t* texels, int width, int height, int channels, Wrap wrapS, Wrap wrapT,
-                      const vec2 c[4], unsigned lanes, vec4 out[4]);
-bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int channels, Wrap wrapS, Wrap wrapT,
-                        const vec2 c[4], unsigned lanes, vec4 out[4]);
+bool bilinearQuadAvx2(const uint32_t* texels, int width, int height, int channels, QuadWrap wrap, const vec2 c[4],
+                      unsigned lanes, vec4 out[4]);
+bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int channels, QuadWrap wrap, const vec2 c[4],
+                        unsigned lanes, vec4 out[4]);
 
-inline bool bilinearQuad(const uint32_t* texels, int width, int height, int channels, Wrap wrapS, Wrap wrapT,
+inline bool bilinearQuad(const uint32_t* texels, int width, int height, int channels, QuadWrap wrap,
                          const vec2 c[4], unsigned lanes, vec4 out[4]) {
 #if defined(__x86_64__)
   switch (simd::active()) {
-    case simd::Level::AVX512: return bilinearQuadAvx512(texels, width, height, channels, wrapS, wrapT, c, lanes, out);
-    case simd::Level::AVX2: return bilinearQuadAvx2(texels, width, height, channels, wrapS, wrapT, c, lanes, out);
+    case simd::Level::AVX512: return bilinearQuadAvx512(texels, width, height, channels, wrap, c, lanes, out);
+    case simd::Level::AVX2: return bilinearQuadAvx2(texels, width, height, channels, wrap, c, lanes, out);
     case simd::Level::Scalar: break;
   }
 #endif
   return false;  // the scalar loop in sample.cpp is the reference
 }
 
-// GL_LINEAR_MIPMAP_LINEAR's two levels at once (eq. 8.13), wrapped in wrapS and wrapT
-// (kernelWraps): out[k] = (1 - weight) * bilinear(lower, c[k]) + weight * bilinear(upper,
+// GL_LINEAR_MIPMAP_LINEAR's two levels at once (eq. 8.13), wrapped as `wrap` says: out[k] = (1 - weight) * bilinear(lower, c[k]) + weight * bilinear(upper,
 // c[k]), the very operations of bilinearQuad on each level followed by sample.cpp's blend,
 // but both levels' four footprints run side by side, eight lanes to a 256-bit register.
 // Returns false (nothing written) where bilinearQuad would on either level.
@@ -88,18 +98,17 @@ struct LevelRgba8 {
   int width, height;
 };
 // channels: as for bilinearQuad.
-bool trilinearQuadAvx2(LevelRgba8 lower, LevelRgba8 upper, int channels, Wrap wrapS, Wrap wrapT, float weight,
-                       const vec2 c[4], unsigned lanes, vec4 out[4]);
-bool trilinearQuadAvx512(LevelRgba8 lower, LevelRgba8 upper, int channels, Wrap wrapS, Wrap wrapT, float weight,
+bool trilinearQuadAvx2(LevelRgba8 lower, LevelRgba8 upper, int channels, QuadWrap wrap, float weight, const vec2 c[4],
+                       unsigned lanes, vec4 out[4]);
+bool trilinearQuadAvx512(LevelRgba8 lower, LevelRgba8 upper, int channels, QuadWrap wrap, float weight,
                          const vec2 c[4], unsigned lanes, vec4 out[4]);
 
-inline bool trilinearQuad(LevelRgba8 lower, LevelRgba8 upper, int channels, Wrap wrapS, Wrap wrapT, float weight,
+inline bool trilinearQuad(LevelRgba8 lower, LevelRgba8 upper, int channels, QuadWrap wrap, float weight,
                           const vec2 c[4], unsigned lanes, vec4 out[4]) {
 #if defined(__x86_64__)
   switch (simd::active()) {
-    case simd::Level::AVX512:
-      return trilinearQuadAvx512(lower, upper, channels, wrapS, wrapT, weight, c, lanes, out);
-    case simd::Level::AVX2: return trilinearQuadAvx2(lower, upper, channels, wrapS, wrapT, weight, c, lanes, out);
+    case simd::Level::AVX512: return trilinearQuadAvx512(lower, upper, channels, wrap, weight, c, lanes, out);
+    case simd::Level::AVX2: return trilinearQuadAvx2(lower, upper, channels, wrap, weight, c, lanes, out);
     case simd::Level::Scalar: break;
   }
 #endif

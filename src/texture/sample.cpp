@@ -392,7 +392,8 @@ void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, int channels,
   }
   uint32_t t[16];
   float a[4], b[4];
-  if (filter::bilinearQuad(texels, l.width, l.height, channels, s.wrapS, s.wrapT, c, lanes, out)) return;
+  const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, filter::isPow2(l.width) && filter::isPow2(l.height));
+  if (filter::bilinearQuad(texels, l.width, l.height, channels, wrap, c, lanes, out)) return;
   // GL_REPEAT on sides that are powers of two is a mask (wrapTexel's own shortcut), taken
   // here without the switch for coordinates well inside int's range.
   const bool repeatPow2 = repeatsPow2(l, s);
@@ -437,9 +438,11 @@ void sampleChosenQuadRgba8(const Texture& tex, const SamplerState& s, const MipC
   const TextureLevel& lower = tex.level(m.level);
   if (m.next >= 0 && m.linear) {
     const TextureLevel& upper = tex.level(m.next);
+    const bool pow2 = filter::isPow2(lower.width) && filter::isPow2(lower.height) && filter::isPow2(upper.width) &&
+                      filter::isPow2(upper.height);
     if (filter::trilinearQuad({lower.texels.data(), lower.width, lower.height},
-                              {upper.texels.data(), upper.width, upper.height}, tex.channels(), s.wrapS, s.wrapT,
-                              m.weight, c, lanes, out))
+                              {upper.texels.data(), upper.width, upper.height}, tex.channels(),
+                              filter::quadWrap(s.wrapS, s.wrapT, pow2), m.weight, c, lanes, out))
       return;
   }
   filterQuadRgba8(lower, s, tex.channels(), c, lanes, m.linear, out);
@@ -481,13 +484,16 @@ void sampleChosenQuadRgba8(const Texture& tex, const SamplerState& s, const MipC
         const TextureLevel& lower = tex.levelInUse(level);
         const TextureLevel& upper = tex.levelInUse(level + 1);
         return filter::trilinearQuad({lower.texels.data(), lower.width, lower.height},
-                                     {upper.texels.data(), upper.width, upper.height}, tex.channels(), s.wrapS,
-                                     s.wrapT, f, c, lanes, out);  // false: a coordinate beyond the kernel's range
+                                     {upper.texels.data(), upper.width, upper.height}, tex.channels(),
+                                     filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels()), f, c, lanes,
+                                     out);  // false: a coordinate beyond the kernel's range
       }
     }
   }
   const TextureLevel& l = tex.levelInUse(level);  // GL_LINEAR on one level: filterQuadRgba8's kernel
-  filterQuadRgba8(l, s, tex.channels(), c, lanes, true, out);
+  if (!filter::bilinearQuad(l.texels.data(), l.width, l.height, tex.channels(),
+                            filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels()), c, lanes, out))
+    filterQuadRgba8(l, s, tex.channels(), c, lanes, true, out);
   return true;
 }
 

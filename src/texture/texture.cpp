@@ -73,9 +73,15 @@ void Texture::setMaxLevel(int level) {
 void Texture::levelsChanged() {
   const int n = levelCount();
   lastLevel_ = n == 0 ? 0 : std::max(std::min(baseLevel_, n - 1), std::min(maxLevel_, n - 1));
+  pow2Levels_ = false;
   if (n == 0 || baseLevel_ >= n) {
     mipmapComplete_ = false;
     return;
+  }
+  pow2Levels_ = true;
+  for (int i = baseLevel_; i <= lastLevel_; ++i) {
+    const TextureLevel& l = levels_[size_t(i)];
+    pow2Levels_ = pow2Levels_ && (l.width & (l.width - 1)) == 0 && (l.height & (l.height - 1)) == 0;
   }
   const TextureLevel& last = levels_.back();
   const bool reachesOne = last.width == 1 && last.height == 1 && (target_ != TextureTarget::Texture3D || last.depth == 1);

@@ -254,5 +254,20 @@ TEST(SimdPaths, CubeQuadLookupsEqualEachLanesTextureGrad) {
   }
 }
 
+// pow2Levels: every level sampling may use has power-of-two sides (the kernels' mask case).
+TEST(SimdPaths, Pow2LevelsFollowsTheLevelsInUse) {
+  std::mt19937 rng(3);
+  Texture2D pow2 = randomTexture(rng, 64, 16, InternalFormat::RGBA8);
+  EXPECT_TRUE(pow2.pow2Levels());
+  Texture2D npot = randomTexture(rng, 48, 16, InternalFormat::RGBA8);  // 48, 24, 12, 6, 3, 1
+  EXPECT_FALSE(npot.pow2Levels());
+  npot.setBaseLevel(5);  // only the 1x1 level is left
+  EXPECT_TRUE(npot.pow2Levels());
+  npot.setBaseLevel(4);  // 3x1
+  EXPECT_FALSE(npot.pow2Levels());
+  Texture2D empty;
+  EXPECT_FALSE(empty.pow2Levels());
+}
+
 }  // namespace
 }  // namespace texel

@@ -78,6 +78,9 @@ class Texture {
   // §8.17: the levels a mipmapped min filter needs exist, from the base level down to 1x1 or
   // to GL_TEXTURE_MAX_LEVEL.
   bool mipmapComplete() const { return mipmapComplete_; }
+  // Every level sampling may use (base to last) has sides that are powers of two, so that
+  // GL_REPEAT is a mask on each: the quad kernels' common case, decided when the levels change.
+  bool pow2Levels() const { return pow2Levels_; }
   // level(i) without the bounds check, for i in [baseLevel(), lastLevel()] of a texture
   // with levels.
   const TextureLevel& levelInUse(int i) const { return levels_[size_t(i)]; }
@@ -117,6 +120,7 @@ class Texture {
   int baseLevel_ = 0, maxLevel_ = 1000;
   int lastLevel_ = 0;
   bool mipmapComplete_ = false;
+  bool pow2Levels_ = false;
 };
 
 class Texture1D : public Texture {
