@@ -251,7 +251,7 @@ inline bool takesRemainder(Wrap mode, bool pow2) {
   return true;
 
 // C: the channels the format stores (filter_rgba8.hpp); RepeatPow2: both axes GL_REPEAT on
-// sides that are powers of two (repeatsPow2), compiled apart so that it pays nothing for
+// sides that are powers of two (QuadWrap::repeatPow2), compiled apart so that it pays nothing for
 // the other modes.
 template <int C, bool RepeatPow2>
 __attribute__((target("avx2"))) bool bilinearQuadAvx2C(const uint32_t* texels, int width, int height, const vec2 c[4],

@@ -367,12 +367,6 @@ vec4 sample2D(const Texture& tex, const SamplerState& s, vec2 st, vec2 dPdx, vec
 }
 
 // --- the four lanes of a quad at once ------------------------------------------------------
-// GL_REPEAT on both axes of a level whose sides are powers of two: wrapping is a mask.
-bool repeatsPow2(const TextureLevel& l, const SamplerState& s) {
-  return s.wrapS == Wrap::Repeat && s.wrapT == Wrap::Repeat && (l.width & (l.width - 1)) == 0 &&
-         (l.height & (l.height - 1)) == 0;
-}
-
 // One level of an RGBA8 texture without border texels (neither wrap is ClampToBorder) for the
 // lanes in `lanes`: exactly what filterLevel2D<Unorm8> gives each (layer 0, no offset), with
 // the lanes' footprints filtered by one SIMD kernel.
@@ -396,7 +390,7 @@ void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, int channels,
   if (filter::bilinearQuad(texels, l.width, l.height, channels, wrap, c, lanes, out)) return;
   // GL_REPEAT on sides that are powers of two is a mask (wrapTexel's own shortcut), taken
   // here without the switch for coordinates well inside int's range.
-  const bool repeatPow2 = repeatsPow2(l, s);
+  const bool repeatPow2 = wrap.repeatPow2;
   const unsigned maskX = unsigned(l.width - 1), maskY = unsigned(l.height - 1);
   for (int k = 0; k < 4; ++k) {
     if (!(lanes & (1u << k))) continue;
