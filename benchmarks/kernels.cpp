@@ -121,24 +121,31 @@ SamplerState makeSampler(int filter) {
   return s;
 }
 
-// Quads of a minified, rotated plane: each lookup as a fragment shader's texture() makes it.
-void BM_Sample2D(benchmark::State& state) {
-  const int filter = int(state.range(0));
-  const Texture2D tex = makeTexture(kFormats[state.range(1)]);
-  const SamplerState s = makeSampler(filter);
-  const vec2 dx(0.011f, 0.004f), dy(-0.002f, 0.017f);
+// 1024 quads' lookups a pass, each as a fragment shader's texture() makes them (textureQuad):
+// quad q's four lanes at at(q) + {0, dx, -dy, dx - dy}. Counts lookups.
+template <class Tex, class C, class At>
+void lookUpQuads(benchmark::State& state, const Tex& tex, const SamplerState& s, C dx, C dy, At&& at) {
   for (auto _ : state) {
     vec4 sum(0);
     for (int q = 0; q < 1024; ++q) {
-      const vec2 at(float(q) * 0.0137f, float(q) * 0.0071f);
-      const vec2 c[4] = {at, at + dx, at - dy, at + dx - dy};
+      const C p = at(q);
+      const C c[4] = {p, p + dx, p - dy, p + dx - dy};
       vec4 out[4];
       textureQuad(tex, s, c, 0.0f, out);
       sum += out[0] + out[1] + out[2] + out[3];
     }
     benchmark::DoNotOptimize(sum);
   }
-  state.SetItemsProcessed(int64_t(state.iterations()) * 4096);  // lookups
+  state.SetItemsProcessed(int64_t(state.iterations()) * 4096);
+}
+
+// Quads of a minified, rotated plane.
+void BM_Sample2D(benchmark::State& state) {
+  const int filter = int(state.range(0));
+  const Texture2D tex = makeTexture(kFormats[state.range(1)]);
+  const SamplerState s = makeSampler(filter);
+  lookUpQuads(state, tex, s, vec2(0.011f, 0.004f), vec2(-0.002f, 0.017f),
+              [](int q) { return vec2(float(q) * 0.0137f, float(q) * 0.0071f); });
   state.SetLabel(std::string(kFilterNames[filter]) + " " + formatInfo(kFormats[state.range(1)]).name + " " +
                  simd::name(simd::active()));
 }
@@ -153,20 +160,10 @@ void BM_Sample2DWrap(benchmark::State& state) {
   const Texture2D tex = makeTexture(InternalFormat::RGBA8, size);
   SamplerState s = makeSampler(2);
   s.wrapS = s.wrapT = wraps[state.range(0)];
-  const vec2 dx(0.011f, 0.004f), dy(-0.002f, 0.017f);
-  for (auto _ : state) {
-    vec4 sum(0);
-    for (int q = 0; q < 1024; ++q) {
-      // Inside [0, 1] mostly, so that clamping wraps rarely, as on a model's UV atlas.
-      const vec2 at(std::fmod(float(q) * 0.0137f, 0.97f), std::fmod(float(q) * 0.0071f, 0.97f));
-      const vec2 c[4] = {at, at + dx, at - dy, at + dx - dy};
-      vec4 out[4];
-      textureQuad(tex, s, c, 0.0f, out);
-      sum += out[0] + out[1] + out[2] + out[3];
-    }
-    benchmark::DoNotOptimize(sum);
-  }
-  state.SetItemsProcessed(int64_t(state.iterations()) * 4096);
+  // Inside [0, 1] mostly, so that clamping wraps rarely, as on a model's UV atlas.
+  lookUpQuads(state, tex, s, vec2(0.011f, 0.004f), vec2(-0.002f, 0.017f), [](int q) {
+    return vec2(std::fmod(float(q) * 0.0137f, 0.97f), std::fmod(float(q) * 0.0071f, 0.97f));
+  });
   state.SetLabel(std::string(names[state.range(0)]) + " " + std::to_string(size) + "^2 " + simd::name(simd::active()));
 }
 BENCHMARK(BM_Sample2DWrap)->ArgsProduct({{0, 1, 2, 3}, {0, 1}});
@@ -212,20 +209,10 @@ void BM_SampleCubeQuad(benchmark::State& state) {
   cube.generateMipmaps();
   SamplerState s;
   s.cubeMapSeamless = state.range(0) != 0;
-  const vec3 dx(0.006f, 0, 0), dy(0, 0.006f, 0);
-  for (auto _ : state) {
-    vec4 sum(0);
-    for (int q = 0; q < 1024; ++q) {
-      const float a = float(q) * 0.0061f;
-      const vec3 r(std::cos(a), 0.3f, std::sin(a));
-      const vec3 c[4] = {r, r + dx, r - dy, r + dx - dy};
-      vec4 out[4];
-      textureQuad(cube, s, c, 0.0f, out);
-      sum += out[0] + out[1] + out[2] + out[3];
-    }
-    benchmark::DoNotOptimize(sum);
-  }
-  state.SetItemsProcessed(int64_t(state.iterations()) * 4096);
+  lookUpQuads(state, cube, s, vec3(0.006f, 0, 0), vec3(0, 0.006f, 0), [](int q) {
+    const float a = float(q) * 0.0061f;
+    return vec3(std::cos(a), 0.3f, std::sin(a));
+  });
   state.SetLabel(std::string(s.cubeMapSeamless ? "seamless " : "per face ") + simd::name(simd::active()));
 }
 BENCHMARK(BM_SampleCubeQuad)->Arg(0)->Arg(1);
