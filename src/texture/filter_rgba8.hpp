@@ -62,8 +62,9 @@ inline QuadWrap quadWrap(Wrap s, Wrap t, bool pow2) {
   return {s, t, s == Wrap::Repeat && t == Wrap::Repeat && pow2};
 }
 
-// The whole GL_LINEAR step for a quad on one level of any size, wrapped as `wrap` says: texel coordinates, floors, fractions, wrapping, the gather and the filter,
-// four lanes per register — exactly what sample.cpp's scalar loop computes lane by lane
+// The whole GL_LINEAR step for a quad on one level of any size, wrapped as `wrap` says:
+// texel coordinates, floors, fractions, wrapping, the gather and the filter, four lanes per
+// register — exactly what sample.cpp's scalar loop computes lane by lane
 // (floorToInt, fracOf, wrapTexel, bilinearRgba8). Writes the lanes in `lanes` and returns
 // true, or returns false (nothing written) when a lane's coordinate is outside the kernel's
 // range (floorToInt's plain range |x| < 2^30, or 2^22 where wrapping takes a remainder: GL_REPEAT
@@ -89,8 +90,9 @@ inline bool bilinearQuad(const uint32_t* texels, int width, int height, int chan
   return false;  // the scalar loop in sample.cpp is the reference
 }
 
-// GL_LINEAR_MIPMAP_LINEAR's two levels at once (eq. 8.13), wrapped as `wrap` says: out[k] = (1 - weight) * bilinear(lower, c[k]) + weight * bilinear(upper,
-// c[k]), the very operations of bilinearQuad on each level followed by sample.cpp's blend,
+// GL_LINEAR_MIPMAP_LINEAR's two levels at once (eq. 8.13), wrapped as `wrap` says:
+// out[k] = (1 - weight) * bilinear(lower, c[k]) + weight * bilinear(upper, c[k]), the very
+// operations of bilinearQuad on each level followed by sample.cpp's blend,
 // but both levels' four footprints run side by side, eight lanes to a 256-bit register.
 // Returns false (nothing written) where bilinearQuad would on either level.
 struct LevelRgba8 {
