@@ -23,7 +23,6 @@
 #include <vector>
 
 #include "texel/geometry/parametric.hpp"
-#include "texel/pipeline/clear.hpp"
 #include "texel/pipeline/context.hpp"
 #include "texel/pipeline/draw.hpp"
 #include "texel/pipeline/framebuffer.hpp"
@@ -71,7 +70,8 @@ struct UnlitMesh {
   vec3 clearColor;
 
   void frame(Context& ctx, Framebuffer& fb) const {
-    clear(ctx, fb, vec4(clearColor, 1.0f));
+    fb.clearColor(vec4(clearColor, 1.0f));
+    fb.clearDepth(1.0f);
     VertexArray va;
     va.setAttrib<vec3>(shaders::kPosition, std::span<const vec3>(mesh.positions), 3);
     va.setAttrib<vec2>(shaders::kTexCoord, std::span<const vec2>(mesh.texcoords), 2);

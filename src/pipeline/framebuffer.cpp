@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <string>
+#include <utility>
 
 #include "texel/error.hpp"
 
@@ -12,31 +13,48 @@ Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height)
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
     throw Error("framebuffer size " + std::to_string(width) + "x" + std::to_string(height) +
                 " is outside 1..16384");
-  color_.assign(size_t(width) * size_t(height), 0xff000000u);
-  depth_.assign(size_t(width) * size_t(height), 1.0f);
+  pitch_ = (size_t(width) + 15) & ~size_t(15);
+  color_.assign(pitch_ * size_t(height), 0xff000000u);
+  depth_.assign(pitch_ * size_t(height), 1.0f);
 }
 
-void Framebuffer::clearColor(vec4 color) { clearColorRows(color, 0, height_); }
+void Framebuffer::clearColor(vec4 color) { deferred_.color = packRGBA8(color); }
 
-void Framebuffer::clearDepth(float depth) { clearDepthRows(depth, 0, height_); }
+void Framebuffer::clearDepth(float depth) { deferred_.depth = std::clamp(depth, 0.0f, 1.0f); }
 
-void Framebuffer::clearColorRows(vec4 color, int y0, int y1) {
+Framebuffer::DeferredClear Framebuffer::takeDeferredClear() { return std::exchange(deferred_, DeferredClear{}); }
+
+void Framebuffer::clearRect(const DeferredClear& c, int x0, int y0, int x1, int y1) {
+  x0 = std::clamp(x0, 0, width_);
+  x1 = std::clamp(x1, x0, width_);
   y0 = std::clamp(y0, 0, height_);
   y1 = std::clamp(y1, y0, height_);
-  std::fill(color_.begin() + ptrdiff_t(y0) * width_, color_.begin() + ptrdiff_t(y1) * width_, packRGBA8(color));
+  for (int y = y0; y < y1; ++y) {
+    if (c.color) std::fill(storedColorRow(y) + x0, storedColorRow(y) + x1, *c.color);
+    if (c.depth) std::fill(storedDepthRow(y) + x0, storedDepthRow(y) + x1, *c.depth);
+  }
 }
 
-void Framebuffer::clearDepthRows(float depth, int y0, int y1) {
-  y0 = std::clamp(y0, 0, height_);
-  y1 = std::clamp(y1, y0, height_);
-  std::fill(depth_.begin() + ptrdiff_t(y0) * width_, depth_.begin() + ptrdiff_t(y1) * width_,
-            std::clamp(depth, 0.0f, 1.0f));
+void Framebuffer::carryOutColorClear() {
+  std::fill(color_.begin(), color_.end(), *deferred_.color);
+  deferred_.color.reset();
+}
+
+void Framebuffer::carryOutDepthClear() {
+  std::fill(depth_.begin(), depth_.end(), *deferred_.depth);
+  deferred_.depth.reset();
 }
 
 Image Framebuffer::toImage() const {
   Image image(width_, height_, 4);
-  for (int y = 0; y < height_; ++y)
-    std::memcpy(image.row(height_ - 1 - y), color_.data() + size_t(y) * size_t(width_), size_t(width_) * 4);
+  for (int y = 0; y < height_; ++y) {
+    uint8_t* out = image.row(height_ - 1 - y);
+    if (deferred_.color) {  // a deferred clear: every pixel its colour
+      for (int x = 0; x < width_; ++x) std::memcpy(out + 4 * x, &*deferred_.color, 4);
+    } else {
+      std::memcpy(out, color_.data() + size_t(y) * pitch_, size_t(width_) * 4);
+    }
+  }
   return image;
 }
 

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "texel/error.hpp"
-#include "texel/pipeline/clear.hpp"
 #include "texel/pipeline/draw.hpp"
 #include "texel/shading/bump.hpp"
 #include "texel/shading/environment.hpp"
@@ -38,8 +37,12 @@ Camera benchCamera(vec3 eye, vec3 center) {
   return c;
 }
 
-// SCENES.md's glClear(COLOR | DEPTH): the clear colour with alpha 1, depth 1.
-void clearFrame(Context& ctx, Framebuffer& fb, vec3 color) { clear(ctx, fb, vec4(color, 1.0f)); }
+// SCENES.md's glClear(COLOR | DEPTH): the clear colour with alpha 1, depth 1 (carried out by
+// the draw that follows, tile by tile: Framebuffer::clearColor).
+void clearFrame(Framebuffer& fb, vec3 color) {
+  fb.clearColor(vec4(color, 1.0f));
+  fb.clearDepth(1.0f);
+}
 
 DrawState benchState(CullFace cull, PerspectiveHint hint) {
   DrawState st;
@@ -86,7 +89,7 @@ class PlaneScene : public BenchScene {
     cull = CullFace::None;
   }
   void frame(Context& ctx, Framebuffer& fb) const override {
-    clearFrame(ctx, fb, clearColor);
+    clearFrame(fb, clearColor);
     VertexArray va;  // pos3, uv2: 5 floats per vertex
     va.setAttrib<float>(0, vertices_, 3, AttribType::Float, false, 20, 0);
     va.setAttrib<float>(1, vertices_, 2, AttribType::Float, false, 20, 12);
@@ -164,7 +167,7 @@ class CubesScene : public BenchScene {
     cull = CullFace::Back;
   }
   void frame(Context& ctx, Framebuffer& fb) const override {
-    clearFrame(ctx, fb, clearColor);
+    clearFrame(fb, clearColor);
     VertexArray va;  // pos3, uv2, shade1: 6 floats per vertex
     va.setAttrib<float>(0, vertices_, 3, AttribType::Float, false, 24, 0);
     va.setAttrib<float>(1, vertices_, 2, AttribType::Float, false, 24, 12);
@@ -224,7 +227,7 @@ class EnvmapScene : public BenchScene {
     sampler.wrapS = sampler.wrapT = sampler.wrapR = Wrap::ClampToEdge;
   }
   void frame(Context& ctx, Framebuffer& fb) const override {
-    clearFrame(ctx, fb, clearColor);
+    clearFrame(fb, clearColor);
     VertexArray va;
     sphere_.bind(va, 0, 1, -1, -1);
     shaders::ReflectionMap::Uniforms u;
@@ -250,7 +253,7 @@ class BumpScene : public BenchScene {
     cull = CullFace::Back;
   }
   void frame(Context& ctx, Framebuffer& fb) const override {
-    clearFrame(ctx, fb, clearColor);
+    clearFrame(fb, clearColor);
     VertexArray va;
     sphere_.bind(va, 0, 1, 2, 3);
     shaders::BlinnBump::Uniforms u;

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "texel/geometry/projection.hpp"
-#include "texel/pipeline/clear.hpp"
 
 namespace texel {
 
@@ -26,7 +25,8 @@ std::vector<Rect> panelLayout(int width, int height, int count, int columns, int
 
 void renderPanels(Context& ctx, Framebuffer& fb, const Model& model, const Camera& camera,
                   const RenderSettings& settings, const std::vector<Panel>& panels, int columns) {
-  clear(ctx, fb, vec4(settings.background, 1.0f));
+  fb.clearColor(vec4(settings.background, 1.0f));
+  fb.clearDepth(1.0f);
   const std::vector<Rect> rects = panelLayout(fb.width(), fb.height(), int(panels.size()), columns);
   for (size_t i = 0; i < panels.size(); ++i) {
     const Panel& p = panels[i];

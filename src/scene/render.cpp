@@ -1,6 +1,5 @@
 #include "texel/scene/render.hpp"
 
-#include "texel/pipeline/clear.hpp"
 #include "texel/pipeline/draw.hpp"
 #include "texel/shading/basic.hpp"
 
@@ -30,7 +29,8 @@ void renderModel(Context& ctx, Framebuffer& fb, const Model& model, const Camera
                  const RenderSettings& settings, bool clear) {
   const Mesh& mesh = model.mesh;
   if (clear) {
-    texel::clear(ctx, fb, vec4(settings.background, 1.0f));
+    fb.clearColor(vec4(settings.background, 1.0f));
+    fb.clearDepth(1.0f);
   }
   VertexArray va;
   va.setAttrib<vec3>(shaders::kPosition, std::span<const vec3>(mesh.positions), 3);

@@ -5,7 +5,6 @@
 
 #include "texel/error.hpp"
 #include "texel/geometry/tangents.hpp"
-#include "texel/pipeline/clear.hpp"
 #include "texel/pipeline/draw.hpp"
 #include "texel/scene/scene.hpp"
 #include "texel/scene/scene_passes.hpp"
@@ -111,7 +110,8 @@ void drawObject(Context& ctx, Framebuffer& fb, const DrawState& st, const SceneO
 }  // namespace
 
 void renderScene(Context& ctx, Framebuffer& fb, const Scene& scene, float t) {
-  clear(ctx, fb, vec4(scene.background, 1.0f));
+  fb.clearColor(vec4(scene.background, 1.0f));
+  fb.clearDepth(1.0f);
   const Camera camera = cameraAt(scene, t);
   const mat4 view = camera.view();
   const mat4 projection = camera.projection(float(fb.width()) / float(fb.height()));

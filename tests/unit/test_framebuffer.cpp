@@ -1,7 +1,6 @@
 // Framebuffer: storage in GL's row order (row 0 = bottom), toImage() flipping to a file's
-// order (PNG row 0 = GL row H-1), clears, the UNORM packing, and the size limits.
+// order (PNG row 0 = GL row H-1), the deferred clears, the UNORM packing, and the size limits.
 #include "test_raster_helpers.hpp"
-#include "texel/pipeline/clear.hpp"
 
 namespace rt {
 namespace {
@@ -107,42 +106,119 @@ TEST(Framebuffer, RowAccessorsAreGlRows) {
   EXPECT_EQ(fb.color(0, 2), 0xff000000u);
 }
 
-// The parallel clear (pipeline/clear.hpp) writes exactly what the serial clears write, every
-// pixel, for heights that are and are not a multiple of its bands, on 1 and 2 threads.
-TEST(Framebuffer, ParallelClearEqualsTheSerialClears) {
-  const vec4 color(0.2f, 0.4f, 0.6f, 1.0f);
+// A clear is deferred (Framebuffer::clearColor): until a draw or an access carries it out,
+// the stored pixels keep their old values, and every way of reading them sees the clear.
+TEST(Framebuffer, DeferredClearIsSeenByEveryAccess) {
+  const int W = 5, H = 3;
+  Framebuffer fb(W, H);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      fb.colorRow(y)[x] = 0x11223344u;
+      fb.depthRow(y)[x] = 0.5f;
+    }
+  const uint32_t blue = packRGBA8(vec4(0, 0, 1, 1)), green = packRGBA8(vec4(0, 1, 0, 1));
+  fb.clearColor(vec4(0, 0, 1, 1));
+  fb.clearDepth(0.25f);
+  EXPECT_EQ(fb.storedColorRow(1)[2], 0x11223344u) << "deferred: the stored pixels are untouched";
+  EXPECT_EQ(fb.storedDepthRow(1)[2], 0.5f);
+  EXPECT_EQ(fb.color(4, 2), blue);
+  EXPECT_EQ(fb.depth(0, 0), 0.25f);
+  const Image img = fb.toImage();
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const uint8_t* p = img.pixel8(x, y);
+      ASSERT_EQ((std::array<int, 4>{p[0], p[1], p[2], p[3]}), (std::array<int, 4>{0, 0, 255, 255})) << x << "," << y;
+    }
+  fb.clearColor(vec4(0, 1, 0, 1));  // a later clear replaces the deferred one
+  fb.clearDepth(-2.0f);             // clamped to [0, 1]
+  EXPECT_EQ(fb.color(0, 1), green);
+  EXPECT_EQ(fb.depth(3, 1), 0.0f);
+  // A row access carries out that buffer's clear, on every pixel, and only that buffer's.
+  fb.colorRow(0)[0] = 0x01020304u;
+  EXPECT_EQ(fb.color(0, 0), 0x01020304u);
+  EXPECT_EQ(fb.storedColorRow(2)[4], green);
+  EXPECT_EQ(fb.storedDepthRow(2)[4], 0.5f) << "the depth clear is still deferred";
+  EXPECT_EQ(fb.depth(4, 2), 0.0f);
+  EXPECT_EQ(fb.depthRow(2)[4], 0.0f);
+  EXPECT_EQ(fb.storedDepthRow(0)[0], 0.0f);
+  EXPECT_FALSE(fb.takeDeferredClear().any()) << "both carried out";
+}
+
+TEST(Framebuffer, ClearRectCarriesOutOnlyItsRectangle) {
+  Framebuffer fb(6, 4);
+  Framebuffer::DeferredClear c;
+  c.color = 0xffffffffu;
+  fb.clearRect(c, 2, 1, 4, 3);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 6; ++x) {
+      const bool inside = x >= 2 && x < 4 && y >= 1 && y < 3;
+      EXPECT_EQ(fb.color(x, y), inside ? 0xffffffffu : 0xff000000u) << x << "," << y;
+      EXPECT_EQ(fb.depth(x, y), 1.0f) << "no depth clear in c";
+    }
+  c.depth = 0.5f;
+  fb.clearRect(c, -10, -10, 100, 2);  // cut to the buffer
+  EXPECT_EQ(fb.depth(5, 1), 0.5f);
+  EXPECT_EQ(fb.depth(5, 2), 1.0f);
+}
+
+// A draw carries out the deferred clears on every tile as it rasterizes them: those its
+// triangle covers (before the depth test reads them), those without triangles, and those
+// outside the scissor; on one and on two threads, and on a size that is not a whole number of
+// 64x64 tiles.
+TEST(Framebuffer, DrawCarriesOutTheDeferredClearOnEveryTile) {
+  const int W = 200, H = 150;
+  const uint32_t clearColor = packRGBA8(vec4(0.2f, 0.4f, 0.6f, 1.0f)), white = 0xffffffffu;
   for (int threads : {1, 2}) {
     Context ctx(threads);
-    for (const auto& [w, h] : {std::pair{1, 1}, std::pair{37, 131}, std::pair{64, 128}, std::pair{5, 65}}) {
-      Framebuffer serial(w, h), parallel(w, h);
-      serial.clearColor(color);
-      serial.clearDepth(0.25f);
-      parallel.clearColor(vec4(1, 0, 0, 1));  // something else first: every pixel must be rewritten
-      parallel.clearDepth(0.75f);
-      clear(ctx, parallel, color, 0.25f);
-      size_t differ = 0;
-      for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-          differ += serial.color(x, y) != parallel.color(x, y) || serial.depth(x, y) != parallel.depth(x, y);
-      EXPECT_EQ(differ, 0u) << w << "x" << h << " on " << threads << " threads";
-      EXPECT_EQ(parallel.color(w - 1, h - 1), packRGBA8(color));
-      EXPECT_EQ(parallel.depth(0, 0), 0.25f);
-    }
+    Framebuffer fb(W, H);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        fb.colorRow(y)[x] = 0x11223344u;  // what a stale frame left
+        fb.depthRow(y)[x] = 0.0f;         // in front of everything: a stale depth would hide the draw
+      }
+    fb.clearColor(vec4(0.2f, 0.4f, 0.6f, 1.0f));
+    fb.clearDepth(1.0f);
+    // A rectangle in window space [70, 130) x [20, 60), at depth 0.5, depth test GL_LESS.
+    Verts v;
+    for (vec2 p : {vec2(70, 20), vec2(130, 20), vec2(130, 60), vec2(70, 20), vec2(130, 60), vec2(70, 60)})
+      v.addWin(p.x, p.y, W, H);
+    DrawState st;
+    st.depth = {true, DepthFunc::Less, true};
+    st.scissor = {0, 0, 100, H};  // the draw's raster area: x < 100
+    ProbeUniforms u;
+    u.color = vec4(1);
+    drawVerts(ctx, fb, st, v, u);
+    size_t wrong = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const bool drawn = x >= 70 && x < 100 && y >= 20 && y < 60;
+        // The stored pixels, not color(): the draw itself must have carried the clear out.
+        wrong += fb.storedColorRow(y)[x] != (drawn ? white : clearColor);
+        wrong += fb.storedDepthRow(y)[x] != (drawn ? 0.5f : 1.0f);
+      }
+    EXPECT_EQ(wrong, 0u) << threads << " threads";
+    EXPECT_FALSE(fb.takeDeferredClear().any());
   }
 }
 
-TEST(Framebuffer, RowClearsTouchOnlyTheirRows) {
-  Framebuffer fb(4, 6);
-  fb.clearColorRows(vec4(1, 1, 1, 1), 2, 4);
-  fb.clearDepthRows(2.0f, 2, 4);  // clamped to [0, 1] as clearDepth clamps
-  for (int y = 0; y < 6; ++y) {
-    const bool inside = y >= 2 && y < 4;
-    EXPECT_EQ(fb.color(3, y), inside ? 0xffffffffu : 0xff000000u) << "row " << y;
-    EXPECT_EQ(fb.depth(3, y), 1.0f) << "row " << y;
-  }
-  fb.clearDepthRows(0.5f, -3, 100);  // out-of-range rows are cut to the buffer
-  EXPECT_EQ(fb.depth(0, 0), 0.5f);
-  EXPECT_EQ(fb.depth(0, 5), 0.5f);
+// A draw that rasterizes nothing (here every triangle is culled) leaves the clear deferred,
+// and it is still what every access sees.
+TEST(Framebuffer, DrawOfNothingLeavesTheClearDeferred) {
+  Context ctx(2);
+  Framebuffer fb(70, 70);
+  fb.colorRow(0)[0] = 0x11223344u;
+  fb.clearColor(vec4(1, 0, 0, 1));
+  fb.clearDepth(0.5f);
+  Verts v;
+  v.addWin(10, 10, 70, 70);
+  v.addWin(10, 40, 70, 70);  // clockwise in window space: a back face
+  v.addWin(40, 10, 70, 70);
+  DrawState st;
+  st.cull = CullFace::Back;
+  drawVerts(ctx, fb, st, v, ProbeUniforms{});
+  EXPECT_EQ(fb.storedColorRow(0)[0], 0x11223344u);
+  EXPECT_EQ(fb.color(0, 0), packRGBA8(vec4(1, 0, 0, 1)));
+  EXPECT_EQ(fb.depth(69, 69), 0.5f);
 }
 
 }  // namespace

@@ -358,6 +358,10 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   if (std::all_of(parts.begin(), parts.begin() + ptrdiff_t(chunks), [](const auto& p) { return p.empty(); })) return;
 
   // --- Rasterization: a tile per task; within a tile, triangles in submission order. ---
+  // The deferred clears (Framebuffer::clearColor, clearDepth) are carried out here: each tile
+  // is cleared by its task just before its triangles, while it stays in cache, and so is every
+  // tile without triangles or outside the scissor (the clears cover the whole framebuffer).
+  const Framebuffer::DeferredClear deferred = fb.takeDeferredClear();
   raster::ResolveChoice choice(hiddenSurfaces);
   auto triangleOf = [&](uint32_t name) -> const setup::Triangle<N>& { return parts[name >> 16][name & 0xffffu]; };
   auto& bins = ctx.bins();
@@ -371,8 +375,10 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
       bin.insert(bin.end(), part.begin(), part.end());
       if (estimate) coverage += chunkCoverage[c][tile];
     }
-    if (bin.empty()) return;
     const int tx = int(tile % size_t(tilesX)), ty = int(tile / size_t(tilesX));
+    if (deferred.any())
+      fb.clearRect(deferred, tx * kTileSize, ty * kTileSize, (tx + 1) * kTileSize, (ty + 1) * kTileSize);
+    if (bin.empty()) return;
     const raster::TileRect r{std::max(rx0, tx * kTileSize), std::max(ry0, ty * kTileSize),
                              std::min(rx1, (tx + 1) * kTileSize), std::min(ry1, (ty + 1) * kTileSize)};
     if (r.x0 >= r.x1 || r.y0 >= r.y1) return;

@@ -5,7 +5,10 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <new>
+#include <optional>
 #include <vector>
 #if defined(__x86_64__)
 #include <emmintrin.h>
@@ -57,6 +60,21 @@ inline vec4 unpackRGBA8(uint32_t p) {
          (1.0f / 255.0f);
 }
 
+namespace detail {
+// Storage on 64-byte boundaries, a cache line's.
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlignment{64};
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
+  void deallocate(T* p, size_t) { ::operator delete(p, kAlignment); }
+  friend bool operator==(const CacheLineAllocator&, const CacheLineAllocator&) { return true; }
+};
+}  // namespace detail
+
 class Framebuffer {
  public:
   Framebuffer() = default;
@@ -66,25 +84,63 @@ class Framebuffer {
   int width() const { return width_; }
   int height() const { return height_; }
 
-  // glClearColor + glClear(GL_COLOR_BUFFER_BIT), glClearDepth + glClear(GL_DEPTH_BUFFER_BIT).
+  // glClearColor + glClear(GL_COLOR_BUFFER_BIT), glClearDepth + glClear(GL_DEPTH_BUFFER_BIT)
+  // (the depth clamped to [0, 1]). A clear is deferred, as llvmpipe bins one into its scene:
+  // the next draw carries it out a tile at a time on its threads, each tile just before its
+  // triangles, while the tile is in cache (draw.hpp); every other access to the pixels
+  // (color(), depth(), the rows, toImage()) sees the cleared values.
   void clearColor(vec4 color);
   void clearDepth(float depth = 1.0f);
-  // The same for the rows [y0, y1) only (pipeline/clear.hpp shares a clear out by rows).
-  void clearColorRows(vec4 color, int y0, int y1);
-  void clearDepthRows(float depth, int y0, int y1);
 
-  uint32_t* colorRow(int y) { return color_.data() + size_t(y) * size_t(width_); }
-  float* depthRow(int y) { return depth_.data() + size_t(y) * size_t(width_); }
-  uint32_t color(int x, int y) const { return color_[size_t(y) * size_t(width_) + size_t(x)]; }
-  float depth(int x, int y) const { return depth_[size_t(y) * size_t(width_) + size_t(x)]; }
+  // The clears not carried out yet.
+  struct DeferredClear {
+    std::optional<uint32_t> color;  // packRGBA8 of the clear colour
+    std::optional<float> depth;
+
+    bool any() const { return color || depth; }
+  };
+  // Returns the deferred clears and forgets them: the caller then carries them out on every
+  // pixel (clearRect) before anything else reads or writes it.
+  DeferredClear takeDeferredClear();
+  // Carries out the clears of `c` on the pixels [x0, x1) x [y0, y1), inside the buffer.
+  void clearRect(const DeferredClear& c, int x0, int y0, int x1, int y1);
+
+  // Row y of each buffer (a deferred clear of that buffer is carried out first).
+  uint32_t* colorRow(int y) {
+    if (deferred_.color) carryOutColorClear();
+    return storedColorRow(y);
+  }
+  float* depthRow(int y) {
+    if (deferred_.depth) carryOutDepthClear();
+    return storedDepthRow(y);
+  }
+  uint32_t color(int x, int y) const {
+    return deferred_.color ? *deferred_.color : color_[size_t(y) * pitch_ + size_t(x)];
+  }
+  float depth(int x, int y) const {
+    return deferred_.depth ? *deferred_.depth : depth_[size_t(y) * pitch_ + size_t(x)];
+  }
+  // The rows as they are stored, deferred clears or not: for the rasterizer, inside a draw
+  // that has taken the clears over.
+  uint32_t* storedColorRow(int y) { return color_.data() + size_t(y) * pitch_; }
+  float* storedDepthRow(int y) { return depth_.data() + size_t(y) * pitch_; }
 
   // RGBA8, row 0 = top.
   Image toImage() const;
 
  private:
+  void carryOutColorClear();
+  void carryOutDepthClear();
+
   int width_ = 0, height_ = 0;
-  std::vector<uint32_t> color_;
-  std::vector<float> depth_;
+  // Pixels from one row to the next: the width rounded up to 16, so that every row starts on
+  // a cache line. The buffers start on one too, so the tiles' columns (multiples of 64
+  // pixels) are line boundaries and no two threads' tiles share a line: no false sharing
+  // where they meet.
+  size_t pitch_ = 0;
+  std::vector<uint32_t, detail::CacheLineAllocator<uint32_t>> color_;
+  std::vector<float, detail::CacheLineAllocator<float>> depth_;
+  DeferredClear deferred_;
 };
 
 }  // namespace texel

@@ -188,17 +188,18 @@ struct QuadDepth {
 
 // The quad's pixels in the buffers: lane l is pixel l & 1 of the top row (lanes 0, 1) or of
 // the bottom row (lanes 2, 3). (Above the framebuffer's last row the top lanes are never
-// covered; their row pointer then stays inside the buffer.)
+// covered; their row pointer then stays inside the buffer.) The rows as stored: the draw has
+// carried out the deferred clears on the tile before its triangles (draw.hpp).
 struct QuadPixels {
   float* depth[2];
   uint32_t* color[2];
 
   QuadPixels(Framebuffer& fb, int qx, int qy) {
     const int top = std::min(qy + 1, fb.height() - 1);
-    depth[0] = fb.depthRow(top) + qx;
-    depth[1] = fb.depthRow(qy) + qx;
-    color[0] = fb.colorRow(top) + qx;
-    color[1] = fb.colorRow(qy) + qx;
+    depth[0] = fb.storedDepthRow(top) + qx;
+    depth[1] = fb.storedDepthRow(qy) + qx;
+    color[0] = fb.storedColorRow(top) + qx;
+    color[1] = fb.storedColorRow(qy) + qx;
   }
 };
 
