@@ -56,6 +56,7 @@ add_library(texel
   src/texture/texture_unit.cpp
   src/pipeline/vertex_array.cpp
   src/pipeline/framebuffer.cpp
+  src/pipeline/tile_buffer.cpp
   src/pipeline/context.cpp
   src/pipeline/thread_pool.cpp
   src/pipeline/simd.cpp

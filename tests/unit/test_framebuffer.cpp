@@ -162,43 +162,71 @@ TEST(Framebuffer, ClearRectCarriesOutOnlyItsRectangle) {
 }
 
 // A draw carries out the deferred clears on every tile as it rasterizes them: those its
-// triangle covers (before the depth test reads them), those without triangles, and those
-// outside the scissor; on one and on two threads, and on a size that is not a whole number of
-// 64x64 tiles.
+// triangles cover (in the tile buffer, before the depth test reads them), those without
+// triangles, and those outside the scissor; the colour clear alone, the depth clear alone and
+// both; on one and on two threads, on sizes that are not a whole number of 64x64 tiles or of
+// 16-pixel rows. A second draw then works on the framebuffer's own rows.
 TEST(Framebuffer, DrawCarriesOutTheDeferredClearOnEveryTile) {
-  const int W = 200, H = 150;
-  const uint32_t clearColor = packRGBA8(vec4(0.2f, 0.4f, 0.6f, 1.0f)), white = 0xffffffffu;
-  for (int threads : {1, 2}) {
-    Context ctx(threads);
-    Framebuffer fb(W, H);
-    for (int y = 0; y < H; ++y)
-      for (int x = 0; x < W; ++x) {
-        fb.colorRow(y)[x] = 0x11223344u;  // what a stale frame left
-        fb.depthRow(y)[x] = 0.0f;         // in front of everything: a stale depth would hide the draw
-      }
-    fb.clearColor(vec4(0.2f, 0.4f, 0.6f, 1.0f));
-    fb.clearDepth(1.0f);
-    // A rectangle in window space [70, 130) x [20, 60), at depth 0.5, depth test GL_LESS.
-    Verts v;
-    for (vec2 p : {vec2(70, 20), vec2(130, 20), vec2(130, 60), vec2(70, 20), vec2(130, 60), vec2(70, 60)})
-      v.addWin(p.x, p.y, W, H);
-    DrawState st;
-    st.depth = {true, DepthFunc::Less, true};
-    st.scissor = {0, 0, 100, H};  // the draw's raster area: x < 100
-    ProbeUniforms u;
-    u.color = vec4(1);
-    drawVerts(ctx, fb, st, v, u);
-    size_t wrong = 0;
-    for (int y = 0; y < H; ++y)
-      for (int x = 0; x < W; ++x) {
-        const bool drawn = x >= 70 && x < 100 && y >= 20 && y < 60;
-        // The stored pixels, not color(): the draw itself must have carried the clear out.
-        wrong += fb.storedColorRow(y)[x] != (drawn ? white : clearColor);
-        wrong += fb.storedDepthRow(y)[x] != (drawn ? 0.5f : 1.0f);
-      }
-    EXPECT_EQ(wrong, 0u) << threads << " threads";
-    EXPECT_FALSE(fb.takeDeferredClear().any());
-  }
+  const uint32_t stale = 0x11223344u, clearColor = packRGBA8(vec4(0.2f, 0.4f, 0.6f, 1.0f)), white = 0xffffffffu,
+                 red = packRGBA8(vec4(1, 0, 0, 1));
+  struct Case {
+    int w, h;
+    bool color, depth;
+  };
+  for (const Case c : {Case{200, 150, true, true}, Case{61, 67, true, true}, Case{200, 150, true, false},
+                       Case{131, 70, false, true}})
+    for (int threads : {1, 2}) {
+      Context ctx(threads);
+      const int W = c.w, H = c.h;
+      Framebuffer fb(W, H);
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+          fb.colorRow(y)[x] = stale;  // what an earlier frame left
+          fb.depthRow(y)[x] = c.depth ? 0.0f : 0.75f;  // 0: in front of everything, if not cleared
+        }
+      if (c.color) fb.clearColor(vec4(0.2f, 0.4f, 0.6f, 1.0f));
+      if (c.depth) fb.clearDepth(1.0f);
+      // A rectangle [0.35 W, 0.65 W) x [0.2 H, 0.6 H) in window space at depth 0.5, GL_LESS,
+      // with the scissor cutting the raster area to x < W / 2.
+      const int rx0 = int(0.35 * W), rx1 = int(0.65 * W), ry0 = int(0.2 * H), ry1 = int(0.6 * H), sx1 = W / 2;
+      auto rectangle = [&](int a0, int b0, int a1, int b1) {
+        Verts v;
+        for (vec2 p : {vec2(a0, b0), vec2(a1, b0), vec2(a1, b1), vec2(a0, b0), vec2(a1, b1), vec2(a0, b1)})
+          v.addWin(p.x, p.y, W, H);
+        return v;
+      };
+      DrawState st;
+      st.depth = {true, DepthFunc::Less, true};
+      st.scissor = {0, 0, sx1, H};
+      ProbeUniforms u;
+      u.color = vec4(1);
+      drawVerts(ctx, fb, st, rectangle(rx0, ry0, rx1, ry1), u);
+      const uint32_t background = c.color ? clearColor : stale;
+      const float far = c.depth ? 1.0f : 0.75f;
+      size_t wrong = 0;
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+          const bool drawn = x >= rx0 && x < std::min(rx1, sx1) && y >= ry0 && y < ry1;
+          // The stored pixels, not color(): the draw itself must have carried the clear out.
+          wrong += fb.storedColorRow(y)[x] != (drawn ? white : background);
+          wrong += fb.storedDepthRow(y)[x] != (drawn ? 0.5f : far);
+        }
+      EXPECT_EQ(wrong, 0u) << W << "x" << H << " color " << c.color << " depth " << c.depth << ", " << threads
+                           << " threads";
+      EXPECT_FALSE(fb.takeDeferredClear().any());
+      // No clear pending: the next draw tests against the first one's depth in place. A red
+      // rectangle over the left half, at the same depth 0.5: GL_LESS keeps the white pixels.
+      st.scissor = {};
+      u.color = vec4(1, 0, 0, 1);
+      drawVerts(ctx, fb, st, rectangle(0, 0, W / 2, H), u);
+      wrong = 0;
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W / 2; ++x) {
+          const bool white0 = x >= rx0 && x < std::min(rx1, sx1) && y >= ry0 && y < ry1;
+          wrong += fb.color(x, y) != (white0 ? white : red);
+        }
+      EXPECT_EQ(wrong, 0u) << "second draw, " << W << "x" << H << ", " << threads << " threads";
+    }
 }
 
 // A draw that rasterizes nothing (here every triangle is culled) leaves the clear deferred,

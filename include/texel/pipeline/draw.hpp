@@ -3,7 +3,8 @@
 //
 //   vertex fetch -> vertex shader -> primitive assembly -> clipping (clip.hpp)
 //   -> divide + viewport -> culling + set-up (setup.hpp) -> binning into tiles
-//   -> per tile: 2x2 quads, interpolation, fragment shader, depth, blend (rasterizer.hpp),
+//   -> per tile (a deferred clear first, tile_buffer.hpp): 2x2 quads, interpolation, fragment
+//      shader, depth, blend (rasterizer.hpp),
 //      or a depth pass first and then only the visible fragments shaded (hidden_surface.hpp)
 //
 // A shader is a type (see shading/ for examples):
@@ -41,6 +42,7 @@
 #include "texel/pipeline/rasterizer.hpp"
 #include "texel/pipeline/setup.hpp"
 #include "texel/pipeline/state.hpp"
+#include "texel/pipeline/tile_buffer.hpp"
 #include "texel/pipeline/vertex_array.hpp"
 
 namespace texel {
@@ -358,14 +360,17 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   if (std::all_of(parts.begin(), parts.begin() + ptrdiff_t(chunks), [](const auto& p) { return p.empty(); })) return;
 
   // --- Rasterization: a tile per task; within a tile, triangles in submission order. ---
-  // The deferred clears (Framebuffer::clearColor, clearDepth) are carried out here: each tile
-  // is cleared by its task just before its triangles, while it stays in cache, and so is every
-  // tile without triangles or outside the scissor (the clears cover the whole framebuffer).
+  // The deferred clears (Framebuffer::clearColor, clearDepth) are carried out here, on every
+  // tile (the clears cover the whole framebuffer): a tile with triangles is cleared in its
+  // task's tile buffer, rasterized there while it stays in cache and written back by
+  // streaming stores (tile_buffer.hpp); any other tile, without triangles or outside the
+  // scissor, is cleared by streaming stores alone.
   const Framebuffer::DeferredClear deferred = fb.takeDeferredClear();
   raster::ResolveChoice choice(hiddenSurfaces);
   auto triangleOf = [&](uint32_t name) -> const setup::Triangle<N>& { return parts[name >> 16][name & 0xffffu]; };
   auto& bins = ctx.bins();
   bins.resize(tiles);
+  const raster::PixelTarget framebufferTarget = raster::PixelTarget::of(fb);
   ctx.pool().parallelFor(tiles, [&](size_t tile) {
     std::vector<uint32_t>& bin = bins[tile];
     bin.clear();
@@ -376,19 +381,26 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
       if (estimate) coverage += chunkCoverage[c][tile];
     }
     const int tx = int(tile % size_t(tilesX)), ty = int(tile / size_t(tilesX));
-    if (deferred.any())
-      fb.clearRect(deferred, tx * kTileSize, ty * kTileSize, (tx + 1) * kTileSize, (ty + 1) * kTileSize);
-    if (bin.empty()) return;
-    const raster::TileRect r{std::max(rx0, tx * kTileSize), std::max(ry0, ty * kTileSize),
-                             std::min(rx1, (tx + 1) * kTileSize), std::min(ry1, (ty + 1) * kTileSize)};
-    if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
-    if constexpr (HiddenSurfaceRemovable<Shader>) {
-      if (choice.resolve(coverage, float((r.x1 - r.x0) * (r.y1 - r.y0)))) {
-        choice.record(raster::rasterizeTileResolved<Shader, N>(bin, triangleOf, r, st, uniforms, fb));
-        return;
-      }
+    const int x0 = tx * kTileSize, y0 = ty * kTileSize;  // the whole tile, inside the framebuffer
+    const int x1 = std::min(fb.width(), x0 + kTileSize), y1 = std::min(fb.height(), y0 + kTileSize);
+    const raster::TileRect r{std::max(rx0, x0), std::max(ry0, y0), std::min(rx1, x1), std::min(ry1, y1)};
+    if (bin.empty() || r.x0 >= r.x1 || r.y0 >= r.y1) {
+      if (deferred.any()) streamClear(fb, deferred, x0, y0, x1, y1);
+      return;
     }
-    for (uint32_t name : bin) raster::rasterizeTriangle<Shader, N>(triangleOf(name), r, st, uniforms, fb);
+    TileBuffer& buffer = TileBuffer::ofThisThread();
+    if (deferred.any()) buffer.load(fb, deferred, x0, y0, x1, y1);
+    const raster::PixelTarget target = deferred.any() ? buffer.target(fb, x0, y0) : framebufferTarget;
+    [&] {
+      if constexpr (HiddenSurfaceRemovable<Shader>) {
+        if (choice.resolve(coverage, float((r.x1 - r.x0) * (r.y1 - r.y0)))) {
+          choice.record(raster::rasterizeTileResolved<Shader, N>(bin, triangleOf, r, st, uniforms, target));
+          return;
+        }
+      }
+      for (uint32_t name : bin) raster::rasterizeTriangle<Shader, N>(triangleOf(name), r, st, uniforms, target);
+    }();
+    if (deferred.any()) buffer.store(fb, x0, y0, x1, y1);
   });
 }
 

@@ -121,9 +121,10 @@ class Framebuffer {
     return deferred_.depth ? *deferred_.depth : depth_[size_t(y) * pitch_ + size_t(x)];
   }
   // The rows as they are stored, deferred clears or not: for the rasterizer, inside a draw
-  // that has taken the clears over.
+  // that has taken the clears over. Row y + 1 starts pitch() pixels after row y.
   uint32_t* storedColorRow(int y) { return color_.data() + size_t(y) * pitch_; }
   float* storedDepthRow(int y) { return depth_.data() + size_t(y) * pitch_; }
+  size_t pitch() const { return pitch_; }
 
   // RGBA8, row 0 = top.
   Image toImage() const;

@@ -147,7 +147,7 @@ struct ResolveCounts {
 // hidden-surface removal; the same picture as rasterizeTriangle over the bin in order.
 template <class Shader, int N, class TriangleOf>
 ResolveCounts rasterizeTileResolved(std::span<const uint32_t> bin, TriangleOf&& triangleOf, const TileRect& r,
-                           const DrawState& st, const typename Shader::Uniforms& u, Framebuffer& fb) {
+                           const DrawState& st, const typename Shader::Uniforms& u, const PixelTarget& target) {
   TileOwners owners(r);
   ResolveCounts counts;
   // Pass 1, depth: each covered quad's depth test and write (rasterizer.hpp), in submission
@@ -159,7 +159,7 @@ ResolveCounts rasterizeTileResolved(std::span<const uint32_t> bin, TriangleOf&& 
     const bool writeDepth = st.depth.test && st.depth.write;
     forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
       const QuadDepth d = QuadDepth::of(planes, e, steps);
-      const QuadPixels px(fb, qx, qy);
+      const QuadPixels px(target, qx, qy);
       const unsigned live = depthTest(st, px, d.z, mask);
       if (!live) return;
       ++counts.forwardQuads;
@@ -216,7 +216,7 @@ ResolveCounts rasterizeTileResolved(std::span<const uint32_t> bin, TriangleOf&& 
         }
         int64_t e[3];
         edgesAt(t, qx, qy, e);
-        shadeQuad<Shader, N, QuadPass::Resolved>(t, o.planes, st, u, fb, qx, qy, e, o.steps, lanes, quad, scratch);
+        shadeQuad<Shader, N, QuadPass::Resolved>(t, o.planes, st, u, target, qx, qy, e, o.steps, lanes, quad, scratch);
         ++counts.shadedQuads;
       }
     }

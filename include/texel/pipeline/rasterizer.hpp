@@ -186,20 +186,36 @@ struct QuadDepth {
   }
 };
 
-// The quad's pixels in the buffers: lane l is pixel l & 1 of the top row (lanes 0, 1) or of
+// The colour and depth pixels that a tile's quads test and write: pixel (x, y) is
+// color[offset(x, y)] and depth[offset(x, y)], rows `pitch` pixels apart from (x0, y0). Either
+// the framebuffer's own rows (of(fb): the draw has carried out its deferred clears, if any, on
+// the tile) or a tile buffer's (tile_buffer.hpp).
+struct PixelTarget {
+  uint32_t* color;
+  float* depth;
+  size_t pitch;
+  int x0, y0;
+  int lastRow;  // the framebuffer's top row
+
+  static PixelTarget of(Framebuffer& fb) {
+    return {fb.storedColorRow(0), fb.storedDepthRow(0), fb.pitch(), 0, 0, fb.height() - 1};
+  }
+  size_t offset(int x, int y) const { return size_t(y - y0) * pitch + size_t(x - x0); }
+};
+
+// The quad's pixels in the target: lane l is pixel l & 1 of the top row (lanes 0, 1) or of
 // the bottom row (lanes 2, 3). (Above the framebuffer's last row the top lanes are never
-// covered; their row pointer then stays inside the buffer.) The rows as stored: the draw has
-// carried out the deferred clears on the tile before its triangles (draw.hpp).
+// covered; their row pointer then stays inside the buffer.)
 struct QuadPixels {
   float* depth[2];
   uint32_t* color[2];
 
-  QuadPixels(Framebuffer& fb, int qx, int qy) {
-    const int top = std::min(qy + 1, fb.height() - 1);
-    depth[0] = fb.storedDepthRow(top) + qx;
-    depth[1] = fb.storedDepthRow(qy) + qx;
-    color[0] = fb.storedColorRow(top) + qx;
-    color[1] = fb.storedColorRow(qy) + qx;
+  QuadPixels(const PixelTarget& p, int qx, int qy) {
+    const int top = std::min(qy + 1, p.lastRow);
+    depth[0] = p.depth + p.offset(qx, top);
+    depth[1] = p.depth + p.offset(qx, qy);
+    color[0] = p.color + p.offset(qx, top);
+    color[1] = p.color + p.offset(qx, qy);
   }
 };
 
@@ -231,7 +247,7 @@ enum class QuadPass {
 // edge functions at the centre of its bottom-left pixel (lane 2).
 template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
 void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const DrawState& st,
-               const typename Shader::Uniforms& u, Framebuffer& fb, int qx, int qy, const int64_t e[3],
+               const typename Shader::Uniforms& u, const PixelTarget& target, int qx, int qy, const int64_t e[3],
                const EdgeSteps& steps, unsigned mask, std::array<typename Shader::Varyings, 4>& quad,
                QuadScratch& scratch) {
   using V = typename Shader::Varyings;
@@ -242,7 +258,7 @@ void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const D
   const QuadDepth d = QuadDepth::of(planes, e, steps);
   const Lanes4 l1 = d.l1, l2 = d.l2;
   const Lanes4 l0 = Lanes4::splat(1.0f) - l1 - l2;
-  const QuadPixels px(fb, qx, qy);
+  const QuadPixels px(target, qx, qy);
   unsigned live = mask;
   if constexpr (kPass == QuadPass::Forward) {
     live = depthTest(st, px, d.z, mask);
@@ -473,13 +489,13 @@ void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const T
 // shaded and written in turn.
 template <class Shader, int N>
 void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const DrawState& st,
-                       const typename Shader::Uniforms& u, Framebuffer& fb) {
+                       const typename Shader::Uniforms& u, const PixelTarget& target) {
   std::array<typename Shader::Varyings, 4> quad;
   QuadScratch scratch;
   const LanePlanes<N> planes = LanePlanes<N>::template of<Shader>(t);
   const EdgeSteps steps = EdgeSteps::of(t);
   forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
-    shadeQuad<Shader, N>(t, planes, st, u, fb, qx, qy, e, steps, mask, quad, scratch);
+    shadeQuad<Shader, N>(t, planes, st, u, target, qx, qy, e, steps, mask, quad, scratch);
   });
 }
 

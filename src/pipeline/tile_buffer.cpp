@@ -1,0 +1,80 @@
+#include "texel/pipeline/tile_buffer.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace texel {
+
+namespace {
+
+// dst[0, n) = src[0, n) (or n copies of `value` where src is null), 4-byte pixels, by
+// non-temporal stores where dst is 16-byte aligned: the lines go to memory without being read
+// for ownership. (Bytes, not uint32_t: the depth buffer's pixels are floats.)
+void streamRow(void* dst, const void* src, uint32_t value, int n) {
+  auto* out = static_cast<unsigned char*>(dst);
+  const auto* in = static_cast<const unsigned char*>(src);
+  int i = 0;
+#if defined(__SSE2__)
+  if ((reinterpret_cast<uintptr_t>(out) & 15u) == 0) {
+    const __m128i v = _mm_set1_epi32(int(value));
+    for (; i + 4 <= n; i += 4)
+      _mm_stream_si128(reinterpret_cast<__m128i*>(out + 4 * i),
+                       in ? _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + 4 * i)) : v);
+  }
+#endif
+  for (; i < n; ++i) std::memcpy(out + 4 * i, in ? in + 4 * i : reinterpret_cast<const unsigned char*>(&value), 4);
+}
+
+// Streaming stores are weakly ordered: a fence makes them visible before the tile's task
+// ends (and with it, before any other thread can read the pixels).
+void fenceStreamingStores() {
+#if defined(__SSE2__)
+  _mm_sfence();
+#endif
+}
+
+}  // namespace
+
+TileBuffer& TileBuffer::ofThisThread() {
+  thread_local TileBuffer buffer;
+  return buffer;
+}
+
+void TileBuffer::load(Framebuffer& fb, const Framebuffer::DeferredClear& clear, int x0, int y0, int x1, int y1) {
+  const size_t n = size_t(x1 - x0);
+  for (int y = y0; y < y1; ++y) {
+    uint32_t* c = color + size_t(y - y0) * kTileSize;
+    float* d = depth + size_t(y - y0) * kTileSize;
+    if (clear.color)
+      std::fill_n(c, n, *clear.color);
+    else
+      std::memcpy(c, fb.storedColorRow(y) + x0, n * sizeof(uint32_t));
+    if (clear.depth)
+      std::fill_n(d, n, *clear.depth);
+    else
+      std::memcpy(d, fb.storedDepthRow(y) + x0, n * sizeof(float));
+  }
+}
+
+void TileBuffer::store(Framebuffer& fb, int x0, int y0, int x1, int y1) const {
+  for (int y = y0; y < y1; ++y) {
+    streamRow(fb.storedColorRow(y) + x0, color + size_t(y - y0) * kTileSize, 0, x1 - x0);
+    streamRow(fb.storedDepthRow(y) + x0, depth + size_t(y - y0) * kTileSize, 0, x1 - x0);
+  }
+  fenceStreamingStores();
+}
+
+void streamClear(Framebuffer& fb, const Framebuffer::DeferredClear& clear, int x0, int y0, int x1, int y1) {
+  for (int y = y0; y < y1; ++y) {
+    if (clear.color) streamRow(fb.storedColorRow(y) + x0, nullptr, *clear.color, x1 - x0);
+    if (clear.depth) streamRow(fb.storedDepthRow(y) + x0, nullptr, std::bit_cast<uint32_t>(*clear.depth), x1 - x0);
+  }
+  fenceStreamingStores();
+}
+
+}  // namespace texel
