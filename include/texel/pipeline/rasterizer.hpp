@@ -211,11 +211,11 @@ struct QuadPixels {
   uint32_t* color[2];
 
   QuadPixels(const PixelTarget& p, int qx, int qy) {
-    const int top = std::min(qy + 1, p.lastRow);
-    depth[0] = p.depth + p.offset(qx, top);
-    depth[1] = p.depth + p.offset(qx, qy);
-    color[0] = p.color + p.offset(qx, top);
-    color[1] = p.color + p.offset(qx, qy);
+    const size_t bottom = p.offset(qx, qy), top = qy < p.lastRow ? bottom + p.pitch : bottom;
+    depth[0] = p.depth + top;
+    depth[1] = p.depth + bottom;
+    color[0] = p.color + top;
+    color[1] = p.color + bottom;
   }
 };
 
