@@ -9,6 +9,7 @@
 
 #include "texel/pipeline/fragment.hpp"
 #include "texel/pipeline/vertex_array.hpp"
+#include "texel/shading/specular_pow.hpp"
 #include "texel/texture/sample.hpp"
 
 namespace texel::shaders {
@@ -56,9 +57,7 @@ struct BlinnBump {
     const Vec3x4 P = q.inQuad(&Varyings::posW);
     const Vec3x4 L = normalize(Vec3x4::splat(u.light) - P), V = normalize(Vec3x4::splat(u.eye) - P);
     const Lanes4 diff = raster::maxOf(dot(Np, L), zero), nh = raster::maxOf(dot(Np, normalize(L + V)), zero);
-    float spec[4] = {0, 0, 0, 0};
-    q.forEachLane([&](int l) { spec[l] = std::pow(nh[l], u.shininess); });
-    const Lanes4 s = Lanes4::load(spec) * Lanes4::splat(u.specular), one = Lanes4::splat(1.0f);
+    const Lanes4 s = specularPow(nh, u.shininess, q.lanes) * Lanes4::splat(u.specular), one = Lanes4::splat(1.0f);
     const Vec3x4 c = Vec3x4::splat(u.baseColor) * (Lanes4::splat(u.ambient) + Lanes4::splat(u.diffuse) * diff) +
                      Vec3x4{s, s, s};
     const Vec3x4 clamped{raster::minOf(c.x, one), raster::minOf(c.y, one), raster::minOf(c.z, one)};
@@ -74,7 +73,7 @@ struct BlinnBump {
     const vec3 V = normalize(u.eye - v.posW);
     const vec3 H = normalize(L + V);
     const float diff = std::max(dot(Np, L), 0.0f);
-    const float spec = std::pow(std::max(dot(Np, H), 0.0f), u.shininess);
+    const float spec = specularPow(std::max(dot(Np, H), 0.0f), u.shininess);
     const vec3 c = u.baseColor * (u.ambient + u.diffuse * diff) + vec3(u.specular) * spec;
     return vec4(min(c, vec3(1.0f)), 1.0f);
   }

@@ -24,6 +24,7 @@
 #include <cmath>
 
 #include "texel/shading/scene_uniforms.hpp"
+#include "texel/shading/specular_pow.hpp"
 
 namespace texel::shaders {
 
@@ -50,7 +51,7 @@ inline float lightArriving(const EyeLight& l, vec3 P, vec3& towards) {
   float a = 1.0f / std::max(l.attenuation.x + l.attenuation.y * dist + l.attenuation.z * dist * dist, 1e-6f);
   if (l.type == LightType::Spot && l.cosCutoff > -0.9999f) {  // cutoff 180 (cos = -1): no cone (GL)
     const float c = dot(-towards, l.direction);             // cos of the angle off the spot axis
-    a *= c < l.cosCutoff ? 0.0f : std::pow(std::max(c, 0.0f), l.exponent);
+    a *= c < l.cosCutoff ? 0.0f : specularPow(std::max(c, 0.0f), l.exponent);
   }
   return a;
 }
@@ -69,7 +70,7 @@ inline LitTerms illuminate(const SceneUniforms& u, const ShaderMaterial& m, vec3
     if (nl <= 0.0f) continue;  // max(N.L, 0) = 0 and f = 0
     t.diffuse += a * m.diffuse * nl * l.color;
     const float s = model == Specular::Blinn ? dot(N, normalize(L + V)) : dot(reflect(-L, N), V);
-    if (s > 0.0f) t.specular += a * m.specular * std::pow(s, m.shininess) * l.color * m.specularColor;
+    if (s > 0.0f) t.specular += a * m.specular * specularPow(s, m.shininess) * l.color * m.specularColor;
   }
   return t;
 }

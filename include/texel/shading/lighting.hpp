@@ -6,6 +6,7 @@
 
 #include "texel/math.hpp"
 #include "texel/pipeline/lane_vec.hpp"
+#include "texel/shading/specular_pow.hpp"
 
 namespace texel {
 
@@ -27,14 +28,14 @@ inline PhongTerms phong(const PhongLight& light, vec3 N, vec3 V) {
   float s = 0.0f;
   if (nl > 0.0f) {
     const vec3 R = reflect(-L, N);
-    s = light.specular * std::pow(std::max(dot(R, V), 0.0f), light.shininess);
+    s = light.specular * specularPow(std::max(dot(R, V), 0.0f), light.shininess);
   }
   return {d, s};
 }
 
-// phong() on the four lanes of a quad at once (lane_vec.hpp: each lane gets exactly the
-// scalar result); the specular power is taken per lane, for the lanes in `lanes` that face
-// the light.
+// phong() on the four lanes of a quad at once (lane_vec.hpp and specular_pow.hpp: each lane
+// gets exactly the scalar result); the specular term is computed for the lanes in `lanes`
+// that face the light.
 struct PhongTerms4 {
   float diffuse[4], specular[4];  // lane l's PhongTerms
 };
@@ -47,8 +48,10 @@ inline PhongTerms4 phong(const PhongLight& light, const Vec3x4& N, const Vec3x4&
   const unsigned facing = (nl > zero).bits() & lanes;
   if (facing) {
     const Lanes4 rv = raster::maxOf(dot(reflect(-L, N), V), zero);
+    float s[4];
+    (Lanes4::splat(light.specular) * specularPow(rv, light.shininess, facing)).store(s);
     for (int l = 0; l < 4; ++l)
-      if (facing & (1u << l)) t.specular[l] = light.specular * std::pow(rv[l], light.shininess);
+      if (facing & (1u << l)) t.specular[l] = s[l];
   }
   return t;
 }
