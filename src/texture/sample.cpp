@@ -755,26 +755,32 @@ bool sameTrilinearLevels(const TextureCube& tex, const SamplerState& s, const Cu
   unsigned inside[2] = {0, 0};
   vec4 level[2][4];
   MipChoice m[4];
-  // Every running lane blends the same two levels, GL_LINEAR within them, and no footprint
-  // crosses a face edge: all eight footprints in one kernel.
   float weight[4] = {0, 0, 0, 0};
-  int first = -1;
-  bool sameLevels = true;
+  unsigned blending = 0;  // the lanes that blend two levels, GL_LINEAR within them
   for (int k = 0; k < 4; ++k) {
     if (!(lanes & (1u << k))) continue;
     m[k] = chooseMip(tex, *iso, faces.lambda(s, k) + s.lodBias + bias);
     weight[k] = m[k].weight;
-    sameLevels = sameLevels && m[k].next >= 0 && m[k].linear && (first < 0 || m[k].level == first);
-    first = m[k].level;
+    if (m[k].next >= 0 && m[k].linear) blending |= 1u << k;
   }
-  if (sameLevels && first >= 0) {
+  // The lanes that blend the same two levels go to the kernel together, a group for each
+  // pair (near a sphere's rim the lanes of a quad straddle a level); a group that it does not
+  // take (a footprint across a face edge) and the other lanes follow one at a time.
+  unsigned rest = lanes;
+  while (blending) {
+    const int first = m[std::countr_zero(blending)].level;
+    unsigned group = 0;
+    for (int k = 0; k < 4; ++k)
+      if ((blending & (1u << k)) && m[k].level == first) group |= 1u << k;
+    blending &= ~group;
     const TextureLevel &lower = tex.levelInUse(first), &upper = tex.levelInUse(first + 1);
     if (filter::trilinearQuadCube({lower.texels.data(), lower.width}, {upper.texels.data(), upper.width},
-                                  faces.face, faces.s, faces.t, weight, lanes, out))
-      return;
+                                  faces.face, faces.s, faces.t, weight, group, out))
+      rest &= ~group;
   }
+  if (!rest) return;
   for (int k = 0; k < 4; ++k) {
-    if (!(lanes & (1u << k))) continue;
+    if (!(rest & (1u << k))) continue;
     const cube::FaceCoord fc{faces.face[k], faces.s[k], faces.t[k]};
     for (int slot = 0; slot < 2; ++slot) {
       const int lv = slot == 0 ? m[k].level : m[k].next;
@@ -803,7 +809,7 @@ bool sameTrilinearLevels(const TextureCube& tex, const SamplerState& s, const Cu
   for (int slot = 0; slot < 2; ++slot)
     if (inside[slot]) filter::bilinearQuadRgba8(texels[slot], a[slot], b[slot], inside[slot], level[slot]);
   for (int k = 0; k < 4; ++k) {  // sampleChosen's blend
-    if (!(lanes & (1u << k))) continue;
+    if (!(rest & (1u << k))) continue;
     out[k] = m[k].next < 0 ? level[0][k] : (1.0f - m[k].weight) * level[0][k] + m[k].weight * level[1][k];
   }
 }
