@@ -36,6 +36,7 @@ configure_file(include/texel/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/
 # --- the library ---------------------------------------------------------------------------
 add_library(texel
   src/math.cpp
+  src/huge_pages.cpp
   src/mapping/projector.cpp
   src/mapping/corresponder.cpp
   src/mapping/stretch.cpp
@@ -119,7 +120,7 @@ set_target_properties(texel PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_executable(texel-cli apps/texel/main.cpp apps/texel/parse.cpp apps/texel/render_command.cpp
                apps/texel/compare_command.cpp apps/texel/project_command.cpp apps/texel/projector_options.cpp
                apps/texel/bench_command.cpp apps/texel/animation_output.cpp
-               apps/texel/gallery_command.cpp)
+               apps/texel/gallery_command.cpp apps/texel/allocation.cpp)
 set_target_properties(texel-cli PROPERTIES OUTPUT_NAME texel RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(texel-cli PRIVATE texel CLI11::CLI11)
 target_compile_options(texel-cli PRIVATE ${TEXEL_WARNINGS})

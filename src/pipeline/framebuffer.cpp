@@ -14,8 +14,9 @@ Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height)
     throw Error("framebuffer size " + std::to_string(width) + "x" + std::to_string(height) +
                 " is outside 1..16384");
   pitch_ = (size_t(width) + 15) & ~size_t(15);
-  color_.assign(pitch_ * size_t(height), 0xff000000u);
-  depth_.assign(pitch_ * size_t(height), 1.0f);
+  color_.resize(pitch_ * size_t(height));  // unwritten (PixelAllocator) until the clear below is carried out
+  depth_.resize(pitch_ * size_t(height));
+  deferred_ = {0xff000000u, 1.0f};
 }
 
 void Framebuffer::clearColor(vec4 color) { deferred_.color = packRGBA8(color); }
@@ -23,17 +24,6 @@ void Framebuffer::clearColor(vec4 color) { deferred_.color = packRGBA8(color); }
 void Framebuffer::clearDepth(float depth) { deferred_.depth = std::clamp(depth, 0.0f, 1.0f); }
 
 Framebuffer::DeferredClear Framebuffer::takeDeferredClear() { return std::exchange(deferred_, DeferredClear{}); }
-
-void Framebuffer::clearRect(const DeferredClear& c, int x0, int y0, int x1, int y1) {
-  x0 = std::clamp(x0, 0, width_);
-  x1 = std::clamp(x1, x0, width_);
-  y0 = std::clamp(y0, 0, height_);
-  y1 = std::clamp(y1, y0, height_);
-  for (int y = y0; y < y1; ++y) {
-    if (c.color) std::fill(storedColorRow(y) + x0, storedColorRow(y) + x1, *c.color);
-    if (c.depth) std::fill(storedDepthRow(y) + x0, storedDepthRow(y) + x1, *c.depth);
-  }
-}
 
 void Framebuffer::carryOutColorClear() {
   std::fill(color_.begin(), color_.end(), *deferred_.color);

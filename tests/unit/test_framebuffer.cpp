@@ -16,6 +16,42 @@ TEST(Framebuffer, StartsOpaqueBlackWithDepthOne) {
     }
 }
 
+// A new framebuffer's pixels are not written when it is made (its storage is left as the
+// allocator gives it: malloc's leftovers for a small one, zero pages for a large one), but its
+// black-at-depth-1 start is a deferred clear, which the first draw carries out on every tile.
+TEST(Framebuffer, ANewFramebufferIsClearedByItsFirstDraw) {
+  const uint32_t black = 0xff000000u, white = 0xffffffffu;
+  for (const ivec2 size : {ivec2(150, 70), ivec2(1100, 1000)})  // 1100x1000: 4.4 MB a buffer, huge_pages.hpp's path
+    for (int threads : {1, 2}) {
+      Context ctx(threads);
+      const int W = size.x, H = size.y;
+      Framebuffer fb(W, H);
+      EXPECT_EQ(fb.color(W - 1, H - 1), black);
+      EXPECT_EQ(fb.depth(0, 0), 1.0f);
+      // A rectangle [W/4, W/2) x [H/4, H/2) at depth 0.5, the depth test on.
+      Verts v;
+      const float x0 = float(W / 4), x1 = float(W / 2), y0 = float(H / 4), y1 = float(H / 2);
+      for (vec2 p : {vec2(x0, y0), vec2(x1, y0), vec2(x1, y1), vec2(x0, y0), vec2(x1, y1), vec2(x0, y1)})
+        v.addWin(p.x, p.y, W, H);
+      DrawState st;
+      st.depth = {true, DepthFunc::Less, true};
+      ProbeUniforms u;
+      u.color = vec4(1);
+      drawVerts(ctx, fb, st, v, u);
+      EXPECT_FALSE(fb.takeDeferredClear().any());
+      size_t wrong = 0, drawn = 0;
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+          const bool inside = x >= W / 4 && x < W / 2 && y >= H / 4 && y < H / 2;
+          drawn += inside;
+          wrong += fb.storedColorRow(y)[x] != (inside ? white : black);
+          wrong += fb.storedDepthRow(y)[x] != (inside ? 0.5f : 1.0f);
+        }
+      EXPECT_GT(drawn, 0u);
+      EXPECT_EQ(wrong, 0u) << W << "x" << H << ", " << threads << " threads";
+    }
+}
+
 TEST(Framebuffer, SizeLimits) {
   EXPECT_THROW(Framebuffer(0, 5), Error);
   EXPECT_THROW(Framebuffer(5, 0), Error);
@@ -142,23 +178,6 @@ TEST(Framebuffer, DeferredClearIsSeenByEveryAccess) {
   EXPECT_EQ(fb.depthRow(2)[4], 0.0f);
   EXPECT_EQ(fb.storedDepthRow(0)[0], 0.0f);
   EXPECT_FALSE(fb.takeDeferredClear().any()) << "both carried out";
-}
-
-TEST(Framebuffer, ClearRectCarriesOutOnlyItsRectangle) {
-  Framebuffer fb(6, 4);
-  Framebuffer::DeferredClear c;
-  c.color = 0xffffffffu;
-  fb.clearRect(c, 2, 1, 4, 3);
-  for (int y = 0; y < 4; ++y)
-    for (int x = 0; x < 6; ++x) {
-      const bool inside = x >= 2 && x < 4 && y >= 1 && y < 3;
-      EXPECT_EQ(fb.color(x, y), inside ? 0xffffffffu : 0xff000000u) << x << "," << y;
-      EXPECT_EQ(fb.depth(x, y), 1.0f) << "no depth clear in c";
-    }
-  c.depth = 0.5f;
-  fb.clearRect(c, -10, -10, 100, 2);  // cut to the buffer
-  EXPECT_EQ(fb.depth(5, 1), 0.5f);
-  EXPECT_EQ(fb.depth(5, 2), 1.0f);
 }
 
 // A draw carries out the deferred clears on every tile as it rasterizes them: those its

@@ -9,11 +9,13 @@
 #include <cstdint>
 #include <new>
 #include <optional>
+#include <utility>
 #include <vector>
 #if defined(__x86_64__)
 #include <emmintrin.h>
 #endif
 
+#include "texel/huge_pages.hpp"
 #include "texel/image/image.hpp"
 #include "texel/math.hpp"
 
@@ -61,24 +63,39 @@ inline vec4 unpackRGBA8(uint32_t p) {
 }
 
 namespace detail {
-// Storage on 64-byte boundaries, a cache line's.
+// The pixels' storage: on 64-byte boundaries, a cache line's (a large buffer in huge pages,
+// huge_pages.hpp), and left unwritten where the vector grows (elements default-initialised,
+// not zeroed): a new framebuffer's pixels are written once, by the clear it starts with.
 template <class T>
-struct CacheLineAllocator {
+struct PixelAllocator {
   using value_type = T;
-  static constexpr std::align_val_t kAlignment{64};
-  CacheLineAllocator() = default;
+  PixelAllocator() = default;
   template <class U>
-  CacheLineAllocator(const CacheLineAllocator<U>&) {}
-  T* allocate(size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
-  void deallocate(T* p, size_t) { ::operator delete(p, kAlignment); }
-  friend bool operator==(const CacheLineAllocator&, const CacheLineAllocator&) { return true; }
+  PixelAllocator(const PixelAllocator<U>&) {}
+  T* allocate(size_t n) {
+    if (n > size_t(-1) / sizeof(T)) throw std::bad_alloc();
+    void* p = allocateBuffer(n * sizeof(T), 64);
+    if (!p) throw std::bad_alloc();
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, size_t) { freeBuffer(p); }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    if constexpr (sizeof...(Args) == 0)
+      ::new (static_cast<void*>(p)) U;  // default-initialised: a pixel is left as it is
+    else
+      ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+  friend bool operator==(const PixelAllocator&, const PixelAllocator&) { return true; }
 };
 }  // namespace detail
 
 class Framebuffer {
  public:
   Framebuffer() = default;
-  // Throws texel::Error unless 1 <= width, height <= 16384.
+  // Opaque black at depth 1, as a deferred clear (the pixels are first written when the
+  // first draw or access carries it out, on the draw's threads). Throws texel::Error unless
+  // 1 <= width, height <= 16384.
   Framebuffer(int width, int height);
 
   int width() const { return width_; }
@@ -100,10 +117,8 @@ class Framebuffer {
     bool any() const { return color || depth; }
   };
   // Returns the deferred clears and forgets them: the caller then carries them out on every
-  // pixel (clearRect) before anything else reads or writes it.
+  // pixel before anything else reads or writes it (the draw, tile by tile: tile_buffer.hpp).
   DeferredClear takeDeferredClear();
-  // Carries out the clears of `c` on the pixels [x0, x1) x [y0, y1), inside the buffer.
-  void clearRect(const DeferredClear& c, int x0, int y0, int x1, int y1);
 
   // Row y of each buffer (a deferred clear of that buffer is carried out first).
   uint32_t* colorRow(int y) {
@@ -139,8 +154,8 @@ class Framebuffer {
   // pixels) are line boundaries and no two threads' tiles share a line: no false sharing
   // where they meet.
   size_t pitch_ = 0;
-  std::vector<uint32_t, detail::CacheLineAllocator<uint32_t>> color_;
-  std::vector<float, detail::CacheLineAllocator<float>> depth_;
+  std::vector<uint32_t, detail::PixelAllocator<uint32_t>> color_;
+  std::vector<float, detail::PixelAllocator<float>> depth_;
   DeferredClear deferred_;
 };
 
