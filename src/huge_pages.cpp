@@ -62,8 +62,11 @@ bool freeHuge(void* p) {
   if (reinterpret_cast<uintptr_t>(p) & (kHugePage - 1)) return false;  // every mapped block is on a boundary
   for (int i = 0; i < kSlots; ++i) {
     if (slotBlock[i].load(std::memory_order_acquire) != p) continue;
-    munmap(p, slotBytes[i]);
+    const size_t bytes = slotBytes[i];
+    // The slot is let go before the unmapping: once unmapped, the address may be mapped again
+    // for another block, which must not find this slot still naming it.
     slotBlock[i].store(nullptr, std::memory_order_release);
+    munmap(p, bytes);
     return true;
   }
   return false;
