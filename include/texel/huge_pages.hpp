@@ -2,12 +2,13 @@
 // offers them.
 //
 // A buffer's first write to each 4 KiB page is a page fault; on a virtual machine a fault
-// costs a few microseconds, and a thumbnail job (a 6 MiB OBJ, a 4 MiB texture and its mip
-// chain, 65 k set-up triangles, a 1920x1080 frame and its PNG) takes some 16,000 of them, a
-// third of its time. A block of 4 MiB or more is therefore placed on a 2 MiB boundary and
-// marked MADV_HUGEPAGE, so that it faults 2 MiB at a time where the kernel's
-// transparent_hugepage setting is `madvise` or `always` (Debian's default is `madvise`);
-// where it is `never`, or the kernel has no huge page free, the hint changes nothing.
+// costs microseconds, and a thumbnail job (a 6 MiB OBJ, a 1024x1024 texture and its mip
+// chain, 65 k set-up triangles, a 1920x1080 frame and its picture) takes some 16,700 of
+// them, a quarter to a third of its time on the development VM. A block of 4 MiB or more is
+// therefore mapped on its own, on a 2 MiB boundary, and marked MADV_HUGEPAGE, so that it
+// faults 2 MiB at a time where the kernel's transparent_hugepage setting is `madvise` (as
+// on the development VM) or `always`; where it is `never`, or no huge page is free, the hint
+// changes nothing.
 #pragma once
 
 #include <cstddef>
