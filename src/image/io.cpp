@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -12,11 +13,29 @@
 
 #include "hdr.hpp"
 #include "texel/error.hpp"
+#include "texel/huge_pages.hpp"
+
+namespace texel {
+namespace {
+// stb_image's buffers come from allocateBuffer, in huge pages where they are large: a
+// 1024x1024 RGBA texture's inflated rows and its pixels are 4 MiB each (texel/huge_pages.hpp).
+void* stbReallocate(void* p, size_t oldBytes, size_t newBytes) {
+  void* q = allocateBuffer(newBytes, alignof(std::max_align_t));
+  if (!q) return nullptr;  // as realloc: p is left as it was
+  if (p) std::memcpy(q, p, std::min(oldBytes, newBytes));
+  freeBuffer(p);
+  return q;
+}
+}  // namespace
+}  // namespace texel
 
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_FAILURE_USERMSG
 #define STB_IMAGE_STATIC
 #define STBI_NO_HDR  // image/hdr.cpp decodes Radiance files
+#define STBI_MALLOC(bytes) texel::allocateBuffer(bytes, alignof(std::max_align_t))
+#define STBI_FREE(p) texel::freeBuffer(p)
+#define STBI_REALLOC_SIZED(p, oldBytes, newBytes) texel::stbReallocate(p, oldBytes, newBytes)
 #include <stb/stb_image.h>
 
 namespace texel {
