@@ -51,9 +51,14 @@ class Context {
   // goes on to other work, as `texel render` writing its PNG, gives the memory back).
   template <class T, class Tag = T>
   std::vector<T>& scratch() {
+    return kept<std::vector<T>, Tag>();
+  }
+  // The same for a working object of any default-constructible type T.
+  template <class T, class Tag = T>
+  T& kept() {
     std::unique_ptr<ScratchBuffer>& slot = scratch_[std::type_index(typeid(Scratch<T, Tag>))];
     if (!slot) slot = std::make_unique<Scratch<T, Tag>>();
-    return static_cast<Scratch<T, Tag>&>(*slot).items;
+    return static_cast<Scratch<T, Tag>&>(*slot).item;
   }
   void releaseBuffers() {
     scratch_.clear();
@@ -66,7 +71,7 @@ class Context {
   };
   template <class T, class Tag>
   struct Scratch final : ScratchBuffer {
-    std::vector<T> items;
+    T item;
   };
 
   ThreadPool pool_;

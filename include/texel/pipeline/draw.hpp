@@ -43,6 +43,7 @@
 #include "texel/pipeline/setup.hpp"
 #include "texel/pipeline/state.hpp"
 #include "texel/pipeline/tile_buffer.hpp"
+#include "texel/pipeline/triangle_store.hpp"
 #include "texel/pipeline/vertex_array.hpp"
 
 namespace texel {
@@ -194,31 +195,35 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   auto vertexAt = [&](size_t i) -> const float* { return &shaded[slotOf(i) * S]; };
 
   // --- Primitive assembly, clipping and set-up, in parallel chunks of primitives. ---
-  // Chunk c's set-up triangles go to parts[c] in the chunk's order, so the concatenation of
-  // the parts is the submission order whatever the thread count. A triangle is named by
-  // (c << 16) | its index in parts[c]: a chunk of kPrimitiveChunk primitives gives fewer than
-  // 2^16 triangles (a clipped triangle, a polygon of at most kMax corners, gives kMax - 2).
+  // Chunk c's set-up triangles go to chunk c of the store in the chunk's order, so the
+  // chunks one after the other are the submission order whatever the thread count. A
+  // triangle is named by (c << 16) | its index in chunk c: a chunk of kPrimitiveChunk
+  // primitives gives fewer than 2^16 triangles (a clipped triangle, a polygon of at most
+  // kMax corners, gives kMax - 2).
   constexpr size_t kPrimitiveChunk = 2048;
   static_assert(kPrimitiveChunk * (clip::Polygon<C>::kMax - 2) < (size_t(1) << 16));
   const size_t verticesPerPrimitive = st.primitive == Primitive::Triangles ? 3 : st.primitive == Primitive::Lines ? 2 : 1;
   const size_t primitives = call.count / verticesPerPrimitive;
   const size_t chunks = (primitives + kPrimitiveChunk - 1) / kPrimitiveChunk;
-  std::vector<std::vector<setup::Triangle<N>>>& parts = ctx.scratch<std::vector<setup::Triangle<N>>>();
-  if (parts.size() < chunks) parts.resize(chunks);  // parts past `chunks` are left as they are, unused
-  for (size_t c = 0; c < chunks; ++c) parts[c].clear();
+  using Triangles = typename TriangleStore<N>::Chunk;
+  TriangleStore<N>& store = ctx.kept<TriangleStore<N>>();
+  const size_t trianglesPerPrimitive = st.primitive == Primitive::Triangles ? 1 : 2;  // unclipped
+  store.reset(chunks, [&](size_t c) {
+    return (std::min(primitives, (c + 1) * kPrimitiveChunk) - c * kPrimitiveChunk) * trianglesPerPrimitive;
+  });
   auto finite = [](const float* p) {
     return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) && std::isfinite(p[3]);
   };
-  auto emit = [&](std::vector<setup::Triangle<N>>& tris, setup::WindowVertex a, setup::WindowVertex b,
+  auto emit = [&](Triangles& tris, setup::WindowVertex a, setup::WindowVertex b,
                   setup::WindowVertex c, const float* provoking, CullFace cull) -> bool {
     setup::Triangle<N> t;
     if (setup::triangle<N>(a, b, c, provoking, cull, st.frontFace, rx0, ry0, rx1, ry1, t) != setup::Result::Kept)
       return false;
-    tris.push_back(t);
+    tris.push(t);
     return true;
   };
 
-  auto assembleTriangles = [&](size_t begin, size_t end, std::vector<setup::Triangle<N>>& tris) {
+  auto assembleTriangles = [&](size_t begin, size_t end, Triangles& tris) {
     clip::Polygon<C> poly;
     for (size_t i = 3 * begin; i < 3 * end; i += 3) {
       const size_t slot[3] = {slotOf(i), slotOf(i + 1), slotOf(i + 2)};
@@ -251,7 +256,7 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
              vp.toWindow(clipped[size_t(k + 1)].data(), clipped[size_t(k + 1)].data() + 4), provoking, st.cull);
     }
   };
-  auto assemblePoints = [&](size_t begin, size_t end, std::vector<setup::Triangle<N>>& tris) {
+  auto assemblePoints = [&](size_t begin, size_t end, Triangles& tris) {
     for (size_t i = begin; i < end; ++i) {
       const float* v = vertexAt(i);
       if (!finite(v)) continue;
@@ -290,7 +295,7 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
     }
   };
   // Lines: §14.5, each segment a parallelogram of lineWidth across its minor axis.
-  auto assembleLines = [&](size_t begin, size_t end, std::vector<setup::Triangle<N>>& tris) {
+  auto assembleLines = [&](size_t begin, size_t end, Triangles& tris) {
     const float width = std::clamp(st.lineWidth, 1.0f, 64.0f);
     std::array<float, C> a, b;
     for (size_t i = 2 * begin; i < 2 * end; i += 2) {
@@ -337,8 +342,7 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   if (estimate && chunkCoverage.size() < chunks) chunkCoverage.resize(chunks);
   ctx.pool().parallelFor(chunks, [&](size_t c) {
     const size_t first = c * kPrimitiveChunk, last = std::min(primitives, first + kPrimitiveChunk);
-    std::vector<setup::Triangle<N>>& tris = parts[c];
-    tris.reserve((last - first) * (st.primitive == Primitive::Triangles ? 1 : 2));
+    Triangles& tris = store.chunk(c);
     if (st.primitive == Primitive::Triangles)
       assembleTriangles(first, last, tris);
     else if (st.primitive == Primitive::Points)
@@ -357,7 +361,7 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
       if (estimate) raster::addCoverage(t, tilesX, rx0, ry0, rx1, ry1, chunkCoverage[c]);
     }
   });
-  if (std::all_of(parts.begin(), parts.begin() + ptrdiff_t(chunks), [](const auto& p) { return p.empty(); })) return;
+  if (store.empty()) return;
 
   // --- Rasterization: a tile per task; within a tile, triangles in submission order. ---
   // The deferred clears (Framebuffer::clearColor, clearDepth) are carried out here, on every
@@ -367,7 +371,7 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   // scissor, is cleared by streaming stores alone.
   const Framebuffer::DeferredClear deferred = fb.takeDeferredClear();
   raster::ResolveChoice choice(hiddenSurfaces);
-  auto triangleOf = [&](uint32_t name) -> const setup::Triangle<N>& { return parts[name >> 16][name & 0xffffu]; };
+  auto triangleOf = [&](uint32_t name) -> const setup::Triangle<N>& { return store(name); };
   auto& bins = ctx.bins();
   bins.resize(tiles);
   const raster::PixelTarget framebufferTarget = raster::PixelTarget::of(fb);
