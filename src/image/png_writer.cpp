@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -38,6 +39,7 @@ void chunk(std::vector<unsigned char>& out, const char type[4], const unsigned c
 }
 
 constexpr size_t kPiece = size_t(1) << 20;  // about this many bytes of filtered rows per piece
+constexpr size_t kBatch = size_t(64) << 10;  // about this many filtered rows at a time into deflate
 constexpr int kLevel = 2;
 
 // Filter type 1 (Sub) of row y into dst (1 + rowBytes bytes): each byte minus the byte one
@@ -61,29 +63,51 @@ std::vector<unsigned char> deflateRows(const Image& image) {
   std::vector<size_t> bytes(pieces);
   std::atomic<size_t> next{0};
   std::atomic<bool> failed{false};
+  // Each worker streams a piece's rows through one z_stream, a batch of filtered rows at a
+  // time, into an output buffer left unzeroed: its memory is a few hundred KiB, faulted only
+  // where deflate writes, rather than the whole piece filtered and then deflated.
+  const size_t rowsPerBatch = std::max<size_t>(1, kBatch / stride);
   auto work = [&] {
-    std::vector<unsigned char> raw, scratch;  // a piece's filtered rows and its deflated bytes, reused
-    for (size_t i; (i = next.fetch_add(1)) < pieces;) {
-      const size_t y0 = i * rowsPerPiece, y1 = std::min(height, y0 + rowsPerPiece);
-      raw.resize((y1 - y0) * stride);
-      for (size_t y = y0; y < y1; ++y) filterRow(image, int(y), &raw[(y - y0) * stride]);
-      z_stream z{};
-      if (deflateInit2(&z, kLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
-        failed = true;
-        return;
-      }
-      scratch.resize(std::max(scratch.size(), size_t(deflateBound(&z, uLong(raw.size()))) + 16));
-      z.next_in = raw.data();
-      z.avail_in = uInt(raw.size());
-      z.next_out = scratch.data();
-      z.avail_out = uInt(scratch.size());
-      const int rc = deflate(&z, i + 1 == pieces ? Z_FINISH : Z_SYNC_FLUSH);  // the last piece ends the stream
-      if ((i + 1 == pieces ? rc != Z_STREAM_END : rc != Z_OK) || z.avail_in != 0) failed = true;
-      packed[i].assign(scratch.data(), scratch.data() + z.total_out);  // only what deflate wrote is kept
-      deflateEnd(&z);
-      adler[i] = adler32(adler32(0L, nullptr, 0), raw.data(), uInt(raw.size()));
-      bytes[i] = raw.size();
+    std::vector<unsigned char> rows(std::min(rowsPerPiece, rowsPerBatch) * stride);
+    std::unique_ptr<unsigned char[]> deflated;
+    size_t deflatedSize = 0;
+    z_stream z{};
+    if (deflateInit2(&z, kLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
+      failed = true;
+      return;
     }
+    for (size_t i; !failed && (i = next.fetch_add(1)) < pieces;) {
+      const size_t y0 = i * rowsPerPiece, y1 = std::min(height, y0 + rowsPerPiece);
+      const bool lastPiece = i + 1 == pieces;
+      deflateReset(&z);
+      const size_t bound = size_t(deflateBound(&z, uLong((y1 - y0) * stride))) + 16;
+      if (bound > deflatedSize) {
+        deflated.reset(new unsigned char[bound]);  // default-initialised: not zeroed
+        deflatedSize = bound;
+      }
+      z.next_out = deflated.get();
+      z.avail_out = uInt(deflatedSize);
+      uLong sum = adler32(0L, nullptr, 0);
+      for (size_t y = y0; y < y1; y += rowsPerBatch) {
+        const size_t n = std::min(rowsPerBatch, y1 - y);
+        for (size_t k = 0; k < n; ++k) filterRow(image, int(y + k), &rows[k * stride]);
+        sum = adler32(sum, rows.data(), uInt(n * stride));
+        z.next_in = rows.data();
+        z.avail_in = uInt(n * stride);
+        const bool lastBatch = y + n == y1;
+        // The last piece ends the stream; every other piece ends on a byte boundary.
+        const int flush = !lastBatch ? Z_NO_FLUSH : lastPiece ? Z_FINISH : Z_SYNC_FLUSH;
+        const int rc = deflate(&z, flush);
+        if ((flush == Z_FINISH ? rc != Z_STREAM_END : rc != Z_OK) || z.avail_in != 0) {
+          failed = true;
+          break;
+        }
+      }
+      packed[i].assign(deflated.get(), deflated.get() + (deflatedSize - z.avail_out));  // what deflate wrote
+      adler[i] = sum;
+      bytes[i] = (y1 - y0) * stride;
+    }
+    deflateEnd(&z);
   };
   const size_t threads = std::min<size_t>(pieces, std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::thread> pool;

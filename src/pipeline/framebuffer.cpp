@@ -14,7 +14,7 @@ Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height)
     throw Error("framebuffer size " + std::to_string(width) + "x" + std::to_string(height) +
                 " is outside 1..16384");
   pitch_ = (size_t(width) + 15) & ~size_t(15);
-  color_.resize(pitch_ * size_t(height));  // unwritten (PixelAllocator) until the clear below is carried out
+  color_.resize(pitch_ * size_t(height));  // unwritten (BufferAllocator) until the clear below is carried out
   depth_.resize(pitch_ * size_t(height));
   deferred_ = {0xff000000u, 1.0f};
 }

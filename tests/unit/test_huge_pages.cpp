@@ -1,5 +1,5 @@
 // allocateBuffer / freeBuffer (texel/huge_pages.hpp): every block on its alignment and
-// writable to its last byte; a block of 4 MiB or more on a 2 MiB boundary, in a mapping of
+// writable to its last byte; a block of 2 MiB or more on a 2 MiB boundary, in a mapping of
 // its own marked MADV_HUGEPAGE (the "hg" flag of /proc/self/smaps) and gone once freed; more
 // large blocks alive than the allocator has slots for; two threads allocating and freeing at
 // once.
@@ -56,7 +56,7 @@ void fillAndCheck(unsigned char* p, size_t bytes, unsigned char seed) {
 
 TEST(HugePages, SmallBlocksOnTheirAlignment) {
   for (size_t alignment : {size_t(8), size_t(16), size_t(64), size_t(4096)})
-    for (size_t bytes : {size_t(0), size_t(1), size_t(100), size_t(4095), kMiB, 4 * kMiB - 1}) {
+    for (size_t bytes : {size_t(0), size_t(1), size_t(100), size_t(4095), kMiB, 2 * kMiB - 1}) {
       void* p = allocateBuffer(bytes, alignment);
       ASSERT_NE(p, nullptr) << bytes << " bytes";
       EXPECT_EQ(reinterpret_cast<uintptr_t>(p) % alignment, 0u) << bytes << " bytes on " << alignment;
@@ -68,7 +68,7 @@ TEST(HugePages, SmallBlocksOnTheirAlignment) {
 
 #if defined(__linux__)
 TEST(HugePages, LargeBlocksAreMappedOnTheirOwnInHugePages) {
-  for (size_t bytes : {4 * kMiB, 4 * kMiB + 1, size_t(1920 * 1080 * 4), 33 * kMiB}) {
+  for (size_t bytes : {2 * kMiB, 3 * kMiB, 4 * kMiB + 1, size_t(1920 * 1080 * 4), 33 * kMiB}) {
     void* p = allocateBuffer(bytes, 64);
     ASSERT_NE(p, nullptr);
     EXPECT_EQ(reinterpret_cast<uintptr_t>(p) % (2 * kMiB), 0u) << bytes;

@@ -80,9 +80,10 @@ struct ChunkBins {};
 struct ChunkCoverage {};
 
 // A shaded vertex's clip outcode and, when that is 0, its window coordinates.
+// Trivial (no member initialisers), so that the kept vector of them grows without writing.
 struct WindowCoords {
-  float x = 0, y = 0, z = 0, invW = 0;
-  unsigned outcode = 0;
+  float x, y, z, invW;
+  unsigned outcode;
   setup::WindowVertex at(const float* varyings) const { return {x, y, z, invW, varyings}; }
 };
 
@@ -97,7 +98,7 @@ struct Viewport {
             std::fma(clipPos[2] * invW, 0.5f * (f - n), 0.5f * (n + f)), invW, varyings};
   }
   WindowCoords windowCoords(const float* clipPos, unsigned outcode) const {
-    WindowCoords c;
+    WindowCoords c{};
     c.outcode = outcode;
     if (outcode == 0) {
       const setup::WindowVertex v = toWindow(clipPos, nullptr);
@@ -166,12 +167,13 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   // --- Vertex shader over every vertex in [lo, hi), in parallel chunks. ---
   // Every float of `shaded` and every entry of `windowed` in use is written here.
   const size_t vertexCount = hi - lo;
-  std::vector<float>& shaded = ctx.scratch<float, detail::ShadedVertices>();
+  // Both are left unwritten as they grow (BufferAllocator): the workers write them first.
+  auto& shaded = ctx.kept<std::vector<float, BufferAllocator<float>>, detail::ShadedVertices>();
   shaded.resize(vertexCount * S);
   // For triangles, each vertex's outcode and (inside the clip volume) window coordinates
   // once, not once per triangle that shares it.
   const bool triangles = st.primitive == Primitive::Triangles;
-  std::vector<detail::WindowCoords>& windowed = ctx.scratch<detail::WindowCoords>();
+  auto& windowed = ctx.kept<std::vector<detail::WindowCoords, BufferAllocator<detail::WindowCoords>>>();
   windowed.resize(triangles ? vertexCount : 0);
   constexpr size_t kChunk = 1024;
   ctx.pool().parallelFor((vertexCount + kChunk - 1) / kChunk, [&](size_t chunk) {

@@ -62,33 +62,6 @@ inline vec4 unpackRGBA8(uint32_t p) {
          (1.0f / 255.0f);
 }
 
-namespace detail {
-// The pixels' storage: on 64-byte boundaries, a cache line's (a large buffer in huge pages,
-// huge_pages.hpp), and left unwritten where the vector grows (elements default-initialised,
-// not zeroed): a new framebuffer's pixels are written once, by the clear it starts with.
-template <class T>
-struct PixelAllocator {
-  using value_type = T;
-  PixelAllocator() = default;
-  template <class U>
-  PixelAllocator(const PixelAllocator<U>&) {}
-  T* allocate(size_t n) {
-    if (n > size_t(-1) / sizeof(T)) throw std::bad_alloc();
-    void* p = allocateBuffer(n * sizeof(T), 64);
-    if (!p) throw std::bad_alloc();
-    return static_cast<T*>(p);
-  }
-  void deallocate(T* p, size_t) { freeBuffer(p); }
-  template <class U, class... Args>
-  void construct(U* p, Args&&... args) {
-    if constexpr (sizeof...(Args) == 0)
-      ::new (static_cast<void*>(p)) U;  // default-initialised: a pixel is left as it is
-    else
-      ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
-  friend bool operator==(const PixelAllocator&, const PixelAllocator&) { return true; }
-};
-}  // namespace detail
 
 class Framebuffer {
  public:
@@ -154,8 +127,8 @@ class Framebuffer {
   // pixels) are line boundaries and no two threads' tiles share a line: no false sharing
   // where they meet.
   size_t pitch_ = 0;
-  std::vector<uint32_t, detail::PixelAllocator<uint32_t>> color_;
-  std::vector<float, detail::PixelAllocator<float>> depth_;
+  std::vector<uint32_t, BufferAllocator<uint32_t>> color_;
+  std::vector<float, BufferAllocator<float>> depth_;
   DeferredClear deferred_;
 };
 

@@ -28,6 +28,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "texel/huge_pages.hpp"
 #include "texel/pipeline/context.hpp"
 #include "texel/pipeline/rasterizer.hpp"
 
@@ -178,15 +179,21 @@ ResolveCounts rasterizeTileResolved(std::span<const uint32_t> bin, TriangleOf&& 
 
   // Pass 2, shading: each quad once per owner, with the owner's lanes running. A triangle's
   // interpolation planes are made the first time it owns a quad and kept for the tile (in
-  // this thread's cache, stamped with the tile it was made for).
+  // this thread's cache, stamped with the tile it was made for). The stamps are zeroed as
+  // the cache grows; the planes (some 700 bytes a triangle) are left unwritten until a
+  // triangle owns a quad (BufferAllocator), so a tile of many hidden triangles does not
+  // write, and fault in, an entry for each of them.
   struct Owner {
     LanePlanes<N> planes;
     EdgeSteps steps;
-    uint64_t stamp = 0;
   };
-  thread_local std::vector<Owner> cache;
+  thread_local std::vector<Owner, BufferAllocator<Owner>> cache;
+  thread_local std::vector<uint64_t> stamps;
   thread_local uint64_t stamp = 0;
-  if (cache.size() < bin.size()) cache.resize(bin.size());
+  if (cache.size() < bin.size()) {
+    cache.resize(bin.size());
+    stamps.resize(bin.size(), 0);
+  }
   ++stamp;
   std::array<typename Shader::Varyings, 4> quad;
   QuadScratch scratch;
@@ -209,10 +216,10 @@ ResolveCounts rasterizeTileResolved(std::span<const uint32_t> bin, TriangleOf&& 
         pending &= ~lanes;
         const setup::Triangle<N>& t = triangleOf(bin[k]);
         Owner& o = cache[k];
-        if (o.stamp != stamp) {
+        if (stamps[k] != stamp) {
           o.planes = LanePlanes<N>::template of<Shader>(t);
           o.steps = EdgeSteps::of(t);
-          o.stamp = stamp;
+          stamps[k] = stamp;
         }
         int64_t e[3];
         edgesAt(t, qx, qy, e);
