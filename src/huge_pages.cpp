@@ -15,7 +15,6 @@ namespace {
 
 constexpr size_t kHugePage = size_t(2) << 20;  // x86-64's transparent huge page
 constexpr size_t kHugeFrom = kHugePage;        // a block that holds one huge page at least
-constexpr size_t kSmallPage = size_t(4) << 10;
 
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
 // The large blocks alive, each mapped on its own (never in malloc's heap, where a freed block
@@ -29,8 +28,7 @@ void* const kClaimed = reinterpret_cast<void*>(uintptr_t(1));
 
 void* mapHuge(size_t rounded) {
   // Map a huge page more than needed, then give back what lies before the first 2 MiB
-  // boundary and after the block. The block's whole 2 MiB extents fault as huge pages, the
-  // rest of it (less than 2 MiB) as 4 KiB pages: no memory is lost to rounding.
+  // boundary and after the block.
   const size_t span = rounded + kHugePage;
   void* raw = mmap(nullptr, span, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (raw == MAP_FAILED) return nullptr;
