@@ -4,7 +4,7 @@ include(GoogleTest)
 # Unit tests: every tests/unit/*.cpp, one binary, label "unit" (also run under the sanitizers).
 file(GLOB TEXEL_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(texel_tests ${TEXEL_UNIT_TESTS})
-target_link_libraries(texel_tests PRIVATE texel GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(texel_tests PRIVATE texel GTest::gtest_main nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(texel_tests PRIVATE ${TEXEL_WARNINGS})
 target_compile_definitions(texel_tests PRIVATE TEXEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(texel_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

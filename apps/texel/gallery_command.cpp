@@ -183,7 +183,7 @@ int runGallery(const GalleryArgs& g) {
     } else {
       renderScene(ctx, fb, scenes[i], scenes[i].time);
     }
-    writePng(base + ".png", fb.toImage());
+    writePng(base + ".png", fb.colorRows());
     if (s.entry.headline && !s.entry.scene.empty() && animated(scenes[i])) {
       const Animation& a = scenes[i].animation;
       std::vector<Image> strip;
@@ -198,7 +198,7 @@ int runGallery(const GalleryArgs& g) {
         const int n = std::max(2, int(std::lround((a.end - a.start) * 24.0f)));
         for (int k = 0; k < n; ++k) {
           renderScene(ctx, fb, scenes[i], a.start + float(k) / 24.0f);
-          writePng((tmp.path() / frameName("frame_%04d.png", k)).string(), fb.toImage());
+          writePng((tmp.path() / frameName("frame_%04d.png", k)).string(), fb.colorRows());
         }
         encodeClip(ffmpeg, (tmp.path() / "frame_%04d.png").string(), 24.0, AnimationOutput::Kind::Gif, base + ".gif");
         s.gif = s.entry.id + ".gif";

@@ -273,7 +273,7 @@ int renderSceneFile(const RenderArgs& a) {
     renderScene(ctx, fb, scene, t);
     const double ms = msSince(t0);
     ctx.releaseBuffers();  // the draws' working memory, before the encoder takes its own
-    writePng(a.output, fb.toImage());
+    writePng(a.output, fb.colorRows());
     if (!a.quiet)
       std::fprintf(stderr, "texel: wrote %s (%dx%d, %zu objects, t = %g, %.1f ms to render on %d threads)\n",
                    a.output.c_str(), fb.width(), fb.height(), scene.objects.size(), double(t), ms, ctx.threads());
@@ -303,7 +303,7 @@ int renderSceneFile(const RenderArgs& a) {
   for (int i = 0; i < frames; ++i) {
     progress.update(i);
     renderScene(ctx, fb, scene, start + float(i) / fps);
-    writePng(frameName(pattern, i), fb.toImage());
+    writePng(frameName(pattern, i), fb.colorRows());
   }
   progress.update(frames);
   progress.finish();
@@ -341,9 +341,9 @@ int runRender(const RenderArgs& a) {
   const bool bench = a.input.rfind("builtin:", 0) == 0 && isBenchScene(a.input.substr(8));
   if (bench && !a.texture.empty()) throw Error("--texture: builtin:" + a.input.substr(8) + " makes its own textures");
   if (!bench && !a.environment.empty()) throw Error("--environment: only builtin:envmap uses an environment map");
-  const Rendered r = bench ? renderBenchScene(a.input.substr(8), o, a.environment, ctx) : renderModelInput(a, o, ctx);
+  Rendered r = bench ? renderBenchScene(a.input.substr(8), o, a.environment, ctx) : renderModelInput(a, o, ctx);
   ctx.releaseBuffers();  // the draws' working memory, before the encoder takes its own
-  writePng(a.output, r.fb.toImage());
+  writePng(a.output, r.fb.colorRows());
   if (!a.quiet) {
     for (const std::string& note : r.notes) std::fprintf(stderr, "texel: %s\n", note.c_str());
     std::fprintf(stderr, "texel: wrote %s (%dx%d, %zu triangles, %.1f ms to render on %d threads)\n", a.output.c_str(),

@@ -156,9 +156,13 @@ void writeFileAtomically(const std::string& path, const void* data, size_t size)
 
 void writePng(const std::string& path, const Image& image) {
   if (image.type() != ComponentType::UInt8) throw Error(path + ": PNG output needs an 8-bit image");
-  if (image.empty()) throw Error(path + ": cannot write an empty image");
+  writePng(path, image.rows());
+}
+
+void writePng(const std::string& path, const PixelRows& rows) {
+  if (rows.empty()) throw Error(path + ": cannot write an empty image");
   if (lowerExtension(path) != ".png") throw Error(path + ": output must be a .png file");
-  const std::vector<unsigned char> bytes = encodePng(image);
+  const std::vector<unsigned char> bytes = encodePng(rows);
   writeFileAtomically(path, bytes.data(), bytes.size());
 }
 

@@ -44,8 +44,8 @@ constexpr int kLevel = 2;
 
 // Filter type 1 (Sub) of row y into dst (1 + rowBytes bytes): each byte minus the byte one
 // pixel to its left.
-void filterRow(const Image& image, int y, unsigned char* dst) {
-  const size_t n = size_t(image.channels()), rowBytes = image.rowBytes();
+void filterRow(const PixelRows& image, int y, unsigned char* dst) {
+  const size_t n = size_t(image.channels), rowBytes = image.rowBytes();
   const uint8_t* src = image.row(y);
   dst[0] = 1;
   std::memcpy(dst + 1, src, n);
@@ -54,8 +54,8 @@ void filterRow(const Image& image, int y, unsigned char* dst) {
 
 // The zlib stream of the filtered rows (RFC 1950): the header, the pieces — each a run of
 // whole rows, filtered and deflated by one worker — and the Adler-32 combined from theirs.
-std::vector<unsigned char> deflateRows(const Image& image) {
-  const size_t stride = image.rowBytes() + 1, height = size_t(image.height());
+std::vector<unsigned char> deflateRows(const PixelRows& image) {
+  const size_t stride = image.rowBytes() + 1, height = size_t(image.height);
   const size_t rowsPerPiece = std::max<size_t>(1, kPiece / stride);
   const size_t pieces = std::max<size_t>(1, (height + rowsPerPiece - 1) / rowsPerPiece);
   std::vector<std::vector<unsigned char>> packed(pieces);
@@ -130,7 +130,12 @@ std::vector<unsigned char> deflateRows(const Image& image) {
 
 std::vector<unsigned char> encodePng(const Image& image) {
   if (image.type() != ComponentType::UInt8) throw Error("PNG output needs an 8-bit image");
-  const int w = image.width(), h = image.height(), n = image.channels();
+  return encodePng(image.rows());
+}
+
+std::vector<unsigned char> encodePng(const PixelRows& image) {
+  if (image.channels < 1 || image.channels > 4) throw Error("PNG output needs 1 to 4 channels");
+  const int w = image.width, h = image.height, n = image.channels;
   const std::vector<unsigned char> packed = deflateRows(image);
 
   std::vector<unsigned char> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};

@@ -13,6 +13,19 @@ namespace texel {
 
 enum class ComponentType { UInt8, Float32 };
 
+// 8-bit pixel rows wherever they are stored, to read: row y (0 = the first, the top of a
+// picture) starts at first + y * stride bytes. The stride may be negative (rows stored
+// bottom-up, as a framebuffer's) and larger than a row (rows padded).
+struct PixelRows {
+  int width = 0, height = 0, channels = 0;  // channels 1..4
+  const uint8_t* first = nullptr;
+  ptrdiff_t stride = 0;
+
+  const uint8_t* row(int y) const { return first + ptrdiff_t(y) * stride; }
+  size_t rowBytes() const { return size_t(width) * size_t(channels); }
+  bool empty() const { return width == 0 || height == 0; }
+};
+
 class Image {
  public:
   Image() = default;
@@ -40,6 +53,9 @@ class Image {
   const float* pixelF(int x, int y) const {
     return reinterpret_cast<const float*>(row(y)) + size_t(x) * size_t(channels_);
   }
+
+  // The pixels as PixelRows (UInt8 images only).
+  PixelRows rows() const { return {width_, height_, channels_, data(), ptrdiff_t(rowBytes())}; }
 
   // The rows in reverse order (GL's bottom-up rows <-> a file's top-down rows).
   Image flippedVertically() const;

@@ -22,9 +22,12 @@ Image decodeImage(const std::vector<uint8_t>& bytes, const std::string& name);
 // renamed into place, so a failed write never leaves a truncated or half-overwritten file.
 // Throws texel::Error naming the file and the reason.
 void writePng(const std::string& path, const Image& image);
+// The same for 8-bit rows held anywhere (a framebuffer's, without copying them to an Image).
+void writePng(const std::string& path, const PixelRows& rows);
 
 // The PNG file of an 8-bit image (1-4 channels), in memory.
 std::vector<unsigned char> encodePng(const Image& image);
+std::vector<unsigned char> encodePng(const PixelRows& rows);
 
 // Writes bytes to path atomically (temporary file + rename). Throws texel::Error.
 void writeFileAtomically(const std::string& path, const void* data, size_t size);

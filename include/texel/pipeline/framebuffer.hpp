@@ -116,6 +116,13 @@ class Framebuffer {
 
   // RGBA8, row 0 = top.
   Image toImage() const;
+  // The same pixels where they are stored, without a copy (a deferred colour clear is
+  // carried out first); valid until the framebuffer is drawn into, cleared or destroyed.
+  PixelRows colorRows() {
+    if (height_ == 0) return {};
+    return {width_, height_, 4, reinterpret_cast<const uint8_t*>(colorRow(height_ - 1)),
+            -ptrdiff_t(pitch_ * sizeof(uint32_t))};
+  }
 
  private:
   void carryOutColorClear();
