@@ -1,10 +1,12 @@
 // TriangleStore (pipeline/triangle_store.hpp): each chunk's triangles come back by name,
 // (chunk << 16) | index, in the order pushed — in its slice of the block, and after the slice
 // is full in the chunk's own vector (a chunk whose clipped triangles outgrow it); a reset
-// empties every chunk and keeps the block when it is large enough.
+// empties every chunk and keeps the block when it is large enough; no record stride is a
+// multiple of 128 bytes.
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "texel/pipeline/triangle_store.hpp"
@@ -22,6 +24,23 @@ setup::Triangle<2> tagged(int tag) {
 }
 
 uint32_t nameOf(size_t chunk, size_t index) { return uint32_t(chunk << 16 | index); }
+
+// How far apart two records are, in records of the store.
+template <int N>
+ptrdiff_t recordsApart(const setup::Triangle<N>* a, const setup::Triangle<N>* b) {
+  const ptrdiff_t bytes = reinterpret_cast<const char*>(b) - reinterpret_cast<const char*>(a);
+  return bytes / ptrdiff_t(sizeof(typename TriangleStore<N>::Slot));
+}
+
+template <int N>
+void expectStrideOffMultiplesOf128() {
+  EXPECT_NE(sizeof(typename TriangleStore<N>::Slot) % 128, 0u)
+      << "Triangle<" << N << ">: " << sizeof(setup::Triangle<N>) << " bytes";
+}
+template <int... N>
+void expectStridesOffMultiplesOf128(std::integer_sequence<int, N...>) {
+  (expectStrideOffMultiplesOf128<N>(), ...);
+}
 
 }  // namespace
 
@@ -58,7 +77,7 @@ TEST(TriangleStore, ASlicePastItsCapacityMovesWholeToTheChunksVector) {
   first.push(tagged(1));
   first.push(tagged(2));
   const setup::Triangle<2>* inSlice = &first[0];
-  EXPECT_EQ(&store.chunk(1)[0], inSlice + 2);  // the slices lie one after the other in the block
+  EXPECT_EQ(recordsApart(inSlice, &store.chunk(1)[0]), 2);  // the slices lie one after the other in the block
   first.push(tagged(3));  // past the slice: all three now in the chunk's own vector
   ASSERT_EQ(first.size(), 3u);
   EXPECT_NE(&first[0], inSlice);
@@ -83,7 +102,7 @@ TEST(TriangleStore, AResetEmptiesTheChunksAndKeepsALargeEnoughBlock) {
   store.chunk(0).push(tagged(40));
   store.chunk(1).push(tagged(41));
   EXPECT_EQ(&store.chunk(0)[0], block);
-  EXPECT_EQ(&store.chunk(1)[0], block + 5);
+  EXPECT_EQ(recordsApart(block, &store.chunk(1)[0]), 5);
   EXPECT_EQ(store(nameOf(0, 0)).minX, 40);
   EXPECT_EQ(store(nameOf(1, 0)).minX, 41);
 
@@ -91,4 +110,11 @@ TEST(TriangleStore, AResetEmptiesTheChunksAndKeepsALargeEnoughBlock) {
   EXPECT_TRUE(store.empty());
   for (int i = 0; i < 1000; ++i) store.chunk(0).push(tagged(i));
   for (int i = 0; i < 1000; i += 111) EXPECT_EQ(store(nameOf(0, size_t(i))).minX, i);
+}
+
+TEST(TriangleStore, NoRecordStrideIsAMultipleOf128Bytes) {
+  // Triangle<11> is 256 bytes: its records are padded.
+  EXPECT_EQ(sizeof(setup::Triangle<11>) % 128, 0u) << "the layout changed: pick another case";
+  EXPECT_EQ(sizeof(TriangleStore<11>::Slot), sizeof(setup::Triangle<11>) + 16);
+  expectStridesOffMultiplesOf128(std::make_integer_sequence<int, 33>{});
 }

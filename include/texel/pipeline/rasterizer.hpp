@@ -121,7 +121,7 @@ struct LanePlanes {
     p.invW2 = Lanes4::splat(t.invW[2]);
     for (int k = 0; k < N; ++k) {
       const bool flat = kQualifiers[size_t(k)] == Qualifier::Flat;
-      p.a0[k] = Lanes4::splat(flat ? t.flat[size_t(k)] : t.a0[size_t(k)]);
+      p.a0[k] = Lanes4::splat(flat ? t.flat[k] : t.a0[size_t(k)]);
       p.d1[k] = Lanes4::splat(t.d1[size_t(k)]);
       p.d2[k] = Lanes4::splat(t.d2[size_t(k)]);
     }

@@ -38,20 +38,23 @@ struct WindowVertex {
   const float* varyings;
 };
 
-// Everything the rasterizer needs to cover and interpolate one triangle.
+// Everything the rasterizer needs to cover and interpolate one triangle. A draw keeps all of
+// its triangles (pipeline/triangle_store.hpp), so they are packed: A and B are differences of
+// coordinates within the guard band (|X| <= 2^29 + 1/2 pixel, toFixed), which int32 holds.
 template <int N>
 struct Triangle {
-  std::array<int64_t, 3> A, B, C;  // E_i(X, Y) = A X + B Y + C, edge i opposite vertex i
-  std::array<int64_t, 3> bias;     // inside where E_i >= bias_i (0 for left and bottom edges, else 1)
-  int minX, minY, maxX, maxY;      // pixels whose centres may be covered, inclusive
-  float invArea;                   // 1 / (2 * area) in fixed-point units: lambda_i = E_i * invArea
-  float z0, dz1, dz2;              // window z at v0 and its differences to v1, v2
+  std::array<int32_t, 3> A, B;      // E_i(X, Y) = A X + B Y + C, edge i opposite vertex i
+  std::array<int64_t, 3> C;
+  int minX, minY, maxX, maxY;       // pixels whose centres may be covered, inclusive
+  float invArea;                    // 1 / (2 * area) in fixed-point units: lambda_i = E_i * invArea
+  float z0, dz1, dz2;               // window z at v0 and its differences to v1, v2
   std::array<float, 3> invW;
   std::array<float, N> a0, d1, d2;  // varyings at v0, and v1 - v0, v2 - v0
-  std::array<float, N> flat;        // the provoking vertex's varyings
+  const float* flat = nullptr;      // the provoking vertex's N varyings (the draw's shaded vertex)
+  float pointX = 0, pointY = 0, pointSize = 0;  // window-space centre and size (points)
+  std::array<int8_t, 3> bias;       // inside where E_i >= bias_i (0 for left and bottom edges, else 1)
   bool frontFacing = true;
   bool isPoint = false;
-  float pointX = 0, pointY = 0, pointSize = 0;  // window-space centre and size (points)
 };
 
 // Window coordinate -> 24.8 fixed point (pixel i's centre at i * kOne + kHalf). The
@@ -73,7 +76,9 @@ inline int64_t floorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + 
 
 enum class Result { Kept, Culled, Empty };
 
-// Sets up the triangle (v0, v1, v2) for the raster area [rx0, rx1) x [ry0, ry1).
+// Sets up the triangle (v0, v1, v2) for the raster area [rx0, rx1) x [ry0, ry1). The flat
+// varyings are read from `provoking` (N floats) while the triangle is rasterized: it must outlive
+// the triangle (draw.hpp passes a shaded vertex of the draw).
 // Face orientation comes from the window-space winding; culled and zero-area triangles
 // give no output.
 template <int N>
@@ -97,11 +102,11 @@ Result triangle(WindowVertex v0, WindowVertex v1, WindowVertex v2, const float* 
   for (int i = 0; i < 3; ++i) {  // edge i runs from vertex i+1 to vertex i+2
     const int a = (i + 1) % 3, b = (i + 2) % 3;
     const int64_t dx = X[b] - X[a], dy = Y[b] - Y[a];
-    t.A[size_t(i)] = -dy;
-    t.B[size_t(i)] = dx;
+    t.A[size_t(i)] = int32_t(-dy);
+    t.B[size_t(i)] = int32_t(dx);
     t.C[size_t(i)] = dy * X[a] - dx * Y[a];
     const bool leftOrBottom = dy < 0 || (dy == 0 && dx > 0);  // (CCW: left edges go down, bottom edges right)
-    t.bias[size_t(i)] = leftOrBottom ? 0 : 1;
+    t.bias[size_t(i)] = int8_t(leftOrBottom ? 0 : 1);
   }
   // Pixel i has its centre at i * kOne + kHalf.
   const int64_t minXf = std::min({X[0], X[1], X[2]}), maxXf = std::max({X[0], X[1], X[2]});
@@ -117,11 +122,11 @@ Result triangle(WindowVertex v0, WindowVertex v1, WindowVertex v2, const float* 
   t.dz1 = v1.z - v0.z;
   t.dz2 = v2.z - v0.z;
   t.invW = {v0.invW, v1.invW, v2.invW};
+  t.flat = provoking;
   for (int k = 0; k < N; ++k) {
     t.a0[size_t(k)] = v0.varyings[k];
     t.d1[size_t(k)] = v1.varyings[k] - v0.varyings[k];
     t.d2[size_t(k)] = v2.varyings[k] - v0.varyings[k];
-    t.flat[size_t(k)] = provoking[k];
   }
   return Result::Kept;
 }

@@ -7,6 +7,12 @@
 // as large as the chunk's primitives can fill without clipping (one triangle a triangle,
 // two a point or a line), first written by the thread that sets the chunk up. A chunk whose
 // clipped triangles outgrow its slice goes on in a vector of its own.
+//
+// The records lie sizeof(Triangle) apart, and the raster passes read the same fields of many of
+// them (a tile's triangles, per quad in the hidden-surface pass). Where that stride is a
+// multiple of 128 bytes, those fields fall in a quarter of the L1 cache's sets or fewer:
+// Triangle<11> (the bump scene's, 256 bytes) took 4% longer than with 16 bytes of padding. A
+// record of such a size is padded by 16 bytes.
 #pragma once
 
 #include <cstddef>
@@ -21,11 +27,24 @@
 
 namespace texel {
 
+namespace detail {
+template <class T, size_t Pad>
+struct TriangleSlot {
+  T triangle;
+  std::byte pad[Pad];
+};
+template <class T>
+struct TriangleSlot<T, 0> {
+  T triangle;
+};
+}  // namespace detail
+
 template <int N>
 class TriangleStore {
  public:
   using Triangle = setup::Triangle<N>;
   static_assert(std::is_trivially_copyable_v<Triangle> && std::is_trivially_destructible_v<Triangle>);
+  using Slot = detail::TriangleSlot<Triangle, sizeof(Triangle) % 128 == 0 ? 16 : 0>;
 
   // One chunk's triangles: a slice of the store's block, or its own vector once that is full.
   class Chunk {
@@ -36,25 +55,26 @@ class TriangleStore {
           spill_.assign(slice_, slice_ + count_);
           spilled_ = true;
         }
-        spill_.push_back(t);
+        spill_.push_back(Slot{t});
       } else {
-        ::new (static_cast<void*>(slice_ + count_)) Triangle(t);
+        ::new (static_cast<void*>(slice_ + count_)) Slot{t};
       }
       ++count_;
     }
     size_t size() const { return count_; }
     bool empty() const { return count_ == 0; }
-    Triangle& operator[](size_t i) { return data()[i]; }
-    const Triangle& operator[](size_t i) const { return data()[i]; }
-    Triangle* data() { return spilled_ ? spill_.data() : slice_; }
-    const Triangle* data() const { return spilled_ ? spill_.data() : slice_; }
+    Triangle& operator[](size_t i) { return slots()[i].triangle; }
+    const Triangle& operator[](size_t i) const { return slots()[i].triangle; }
 
    private:
     friend class TriangleStore;
-    Triangle* slice_ = nullptr;
+    Slot* slots() { return spilled_ ? spill_.data() : slice_; }
+    const Slot* slots() const { return spilled_ ? spill_.data() : slice_; }
+
+    Slot* slice_ = nullptr;
     size_t capacity_ = 0, count_ = 0;
     bool spilled_ = false;
-    std::vector<Triangle> spill_;  // kept from draw to draw, as the block is
+    std::vector<Slot> spill_;  // kept from draw to draw, as the block is
   };
 
   // Empties the store and gives it `chunks` chunks, chunk c with room for capacity(c)
@@ -64,7 +84,7 @@ class TriangleStore {
     size_t total = 0;
     for (size_t c = 0; c < chunks; ++c) total += capacity(c);
     if (total > blockTriangles_) {
-      block_.reset(static_cast<Triangle*>(allocateBuffer(total * sizeof(Triangle), 64)));
+      block_.reset(static_cast<Slot*>(allocateBuffer(total * sizeof(Slot), 64)));
       if (!block_) throw std::bad_alloc();
       blockTriangles_ = total;
     }
@@ -91,13 +111,13 @@ class TriangleStore {
     return true;
   }
   // The triangle named (chunk << 16) | index.
-  const Triangle& operator()(uint32_t name) const { return chunks_[name >> 16].data()[name & 0xffffu]; }
+  const Triangle& operator()(uint32_t name) const { return chunks_[name >> 16][name & 0xffffu]; }
 
  private:
   struct Free {
-    void operator()(Triangle* p) const { freeBuffer(p); }
+    void operator()(Slot* p) const { freeBuffer(p); }
   };
-  std::unique_ptr<Triangle, Free> block_;  // raw storage: Triangle is trivially copyable and destructible
+  std::unique_ptr<Slot, Free> block_;  // raw storage: Triangle is trivially copyable and destructible
   size_t blockTriangles_ = 0;
   std::vector<Chunk> chunks_;
   size_t used_ = 0;
