@@ -3,8 +3,9 @@
 //
 // A buffer's first write to each 4 KiB page is a page fault; on a virtual machine a fault
 // costs microseconds, and a thumbnail job (a 6 MiB OBJ, a 1024x1024 texture and its mip
-// chain, 65 k set-up triangles, a 1920x1080 frame and its picture) takes some 16,700 of
-// them, a quarter to a third of its time on the development VM. A block of 2 MiB or more is
+// chain, 65 k set-up triangles, a 1920x1080 frame and its picture) took some 16,700 of
+// them in 4 KiB pages, a quarter to a third of its time on the development VM (2,700 with
+// the blocks below and the texel program's malloc settings, apps/texel/allocation.cpp). A block of 2 MiB or more is
 // therefore mapped on its own, on a 2 MiB boundary, rounded up to whole 2 MiB pages and
 // marked MADV_HUGEPAGE, so that it faults 2 MiB at a time where the kernel's
 // transparent_hugepage setting is `madvise` (as on the development VM) or `always`; where it

@@ -2,7 +2,7 @@
 //
 // The set-up stage runs in parallel chunks of primitives (draw.hpp), each writing its
 // triangles in submission order; a triangle is then named by (chunk << 16) | its index in
-// the chunk. A large mesh gives megabytes of them (65,024 triangles of 8 varyings are 18 MB),
+// the chunk. A large mesh gives megabytes of them (65,024 triangles of 8 varyings are 14.6 MB),
 // so they live in one block from allocateBuffer (huge_pages.hpp): a slice for each chunk,
 // as large as the chunk's primitives can fill without clipping (one triangle a triangle,
 // two a point or a line), first written by the thread that sets the chunk up. A chunk whose
