@@ -65,6 +65,7 @@ class VertexTable {
     unsigned bits = bits_;
     while (2 * (n + 1) > (size_t(1) << bits)) ++bits;
     if (bits != bits_) resize(bits);
+    corners_.reserve(n);
   }
 
  private:
@@ -472,6 +473,9 @@ bool readStatements(Chunk& c, const ChunkOutput& out, const std::string& path) {
   Counts have;  // in this chunk
   int slot = kInherited;
   c.corners.reserve(3 * c.faces);  // triangles; polygons make more
+  // A closed triangle mesh has about half as many vertices as faces: room for that many
+  // distinct corners at once, rather than a table grown (and rehashed) five times over.
+  c.vertices.reserve(c.faces / 2 + 64);
   std::string_view word;
   float x[3];
   while (scanner.next(s)) {
