@@ -55,6 +55,7 @@ add_library(texel
   src/texture/mipmap.cpp
   src/texture/sample.cpp
   src/texture/filter_rgba8.cpp
+  src/texture/filter_rgba8_pair.cpp
   src/texture/environment.cpp
   src/texture/procedural_environment.cpp
   src/texture/texture_unit.cpp
@@ -108,7 +109,8 @@ add_custom_command(
   COMMENT "Embedding the gallery's scene files" VERBATIM)
 add_library(texel::texel ALIAS texel)
 # The SIMD kernels give the scalar path's bits only if no multiply-add is fused (simd.hpp).
-set_source_files_properties(src/texture/filter_rgba8.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(src/texture/filter_rgba8.cpp src/texture/filter_rgba8_pair.cpp PROPERTIES COMPILE_OPTIONS
+                            -ffp-contract=off)
 target_include_directories(texel PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>

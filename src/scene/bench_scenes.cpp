@@ -76,6 +76,9 @@ struct TexturedUV {  // gl_Position = uMVP * vec4(aPos, 1); oColor = texture(uTe
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
     texture(*u.tex, u.sampler, q, &Varyings::uv, color);
   }
+  static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
+    texture(*u.tex, u.sampler, p, &Varyings::uv, color);
+  }
 };
 
 class PlaneScene : public BenchScene {
@@ -124,10 +127,14 @@ struct ShadedTexture {  // oColor = vec4(texture(uTex, vUV).rgb * vShade, 1)
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     return shade(texture(*u.tex, u.sampler, f, &Varyings::uv), f.in());
   }
-  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+  // The quad form (QuadFragment) and the pair form (QuadPair): the same code on 4 or 8 lanes.
+  template <class Quads>
+  static void shadeLanes(const Uniforms& u, Quads& q, vec4* color) {
     texture(*u.tex, u.sampler, q, &Varyings::uv, color);
     q.forEachLane([&](int l) { color[l] = shade(color[l], q.in(l)); });
   }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) { shadeLanes(u, q, color); }
+  static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) { shadeLanes(u, p, color); }
 };
 
 class CubesScene : public BenchScene {

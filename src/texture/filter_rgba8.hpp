@@ -140,6 +140,25 @@ inline bool trilinearQuad(LevelRgba8 lower, LevelRgba8 upper, const QuadWrap& wr
   return false;  // the scalar loop in sample.cpp is the reference
 }
 
+// GL_LINEAR_MIPMAP_LINEAR for two quads at once (a 4x2 stamp), each on its own two levels:
+// quad q (lanes c[4q .. 4q + 3], bits 4q .. 4q + 3 of `lanes`) on levels[2q] (lower) and
+// levels[2q + 1] (upper), blended with weight[q]. out[4q + k] is exactly what
+// trilinearQuad(levels[2q], levels[2q + 1], wrap, weight[q], c + 4q, ...) gives lane k, all
+// sixteen footprints in 512-bit registers (filter_rgba8_pair.cpp). Only for GL_REPEAT on
+// levels whose sides are powers of two, and only with AVX-512; returns false (nothing
+// written) otherwise, or where trilinearQuad would return false for either quad.
+bool trilinearQuadPairAvx512(const LevelRgba8 levels[4], const float weight[2], const vec2 c[8], unsigned lanes,
+                             vec4 out[8]);
+
+inline bool trilinearQuadPair(const LevelRgba8 levels[4], const QuadWrap& wrap, const float weight[2],
+                              const vec2 c[8], unsigned lanes, vec4 out[8]) {
+#if defined(__x86_64__)
+  if (wrap.repeatPow2 && simd::active() == simd::Level::AVX512)
+    return trilinearQuadPairAvx512(levels, weight, c, lanes, out);
+#endif
+  return false;
+}
+
 // GL_LINEAR_MIPMAP_LINEAR on a cube map's two levels for a quad's lanes whose footprints all
 // lie inside their faces: out[k] = (1 - weight[k]) * bilinear(lower, face[k], s[k], t[k]) +
 // weight[k] * bilinear(upper, ...), exactly sample.cpp's filterCubeLevel on each level and

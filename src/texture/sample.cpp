@@ -477,14 +477,23 @@ void sampleChosenQuadRgba8(const Texture& tex, const SamplerState& s, const MipC
 
 // The common case of sampleQuad2D, decided with a handful of compares: an RGBA8 texture,
 // complete, sampled with GL_LINEAR_MIPMAP_LINEAR and GL_LINEAR, in any wrap modes, without
-// anisotropy. The very operations of the general path below (lambda as log2Rho, chooseMip's
-// clamps and eq. 8.13's split), without its per-quad questions. Returns false, having written
-// nothing, for any other texture or sampler.
-[[gnu::always_inline]] inline bool sampleQuadTrilinear(const Texture& tex, const SamplerState& s, const vec2 c[4],
-                                                       float bias, unsigned lanes, vec4 out[4]) {
-  if (!(s.minFilter == MinFilter::LinearMipmapLinear && s.magFilter == MagFilter::Linear &&
-        !(s.maxAnisotropy > 1.0f) && tex.mipmapComplete() && !tex.isFloat() && !tex.isSrgb()))
-    return false;
+// anisotropy.
+[[gnu::always_inline]] inline bool commonTrilinear(const Texture& tex, const SamplerState& s) {
+  return s.minFilter == MinFilter::LinearMipmapLinear && s.magFilter == MagFilter::Linear &&
+         !(s.maxAnisotropy > 1.0f) && tex.mipmapComplete() && !tex.isFloat() && !tex.isSrgb();
+}
+
+// The levels a quad reads in the common case: GL_LINEAR on `level` alone, or eq. 8.13's
+// blend of `level` and level + 1 by `weight` (blended). The very operations of the general
+// path below (lambda as log2Rho, chooseMip's clamps and eq. 8.13's split), without its
+// per-quad questions.
+struct QuadLevels {
+  int level;
+  float weight;
+  bool blended;
+};
+[[gnu::always_inline]] inline QuadLevels quadLevels(const Texture& tex, const SamplerState& s, const vec2 c[4],
+                                                    float bias) {
   const int base = tex.baseLevel(), last = tex.lastLevel();
   const TextureLevel& b = tex.levelInUse(base);
   const vec2 size(float(b.width), float(b.height));
@@ -492,30 +501,39 @@ void sampleChosenQuadRgba8(const Texture& tex, const SamplerState& s, const MipC
   float lambda = log2Rho(s, std::max(dot(dx, dx), dot(dy, dy))) + s.lodBias + bias;
   if (std::isnan(lambda)) lambda = 0.0f;  // chooseMip
   lambda = std::clamp(lambda, s.minLod, s.maxLod);
-  int level = base;  // lambda <= 0: the magnification filter, GL_LINEAR on the base level
-  if (lambda > 0.0f) {
-    if (lambda >= float(last - base)) {
-      level = last;
-    } else {
-      // 0 < lambda < 2^31: truncation is floor (no libm call; chooseMip's std::floor gives the same).
-      const int whole = int(lambda);
-      level = base + whole;
-      const float f = lambda - float(whole);
-      if (f != 0.0f) {  // eq. 8.13: both levels' footprints in one kernel
-        const TextureLevel& lower = tex.levelInUse(level);
-        const TextureLevel& upper = tex.levelInUse(level + 1);
-        return filter::trilinearQuad({lower.texels.data(), lower.width, lower.height},
-                                     {upper.texels.data(), upper.width, upper.height},
-                                     filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor), f, c,
-                                     lanes, out);  // false: a coordinate beyond the kernel's range
-      }
-    }
+  if (!(lambda > 0.0f)) return {base, 0.0f, false};  // the magnification filter, GL_LINEAR on the base level
+  if (lambda >= float(last - base)) return {last, 0.0f, false};
+  // 0 < lambda < 2^31: truncation is floor (no libm call; chooseMip's std::floor gives the same).
+  const int whole = int(lambda);
+  const float f = lambda - float(whole);
+  return {base + whole, f, f != 0.0f};
+}
+
+// sampleQuad2D in the common case (commonTrilinear) at the levels m: both levels' footprints
+// in one kernel, or one level's. Returns false, having written nothing, where the kernels
+// cannot take a coordinate.
+[[gnu::always_inline]] inline bool sampleQuadLevels(const Texture& tex, const SamplerState& s, const QuadLevels& m,
+                                                    const vec2 c[4], unsigned lanes, vec4 out[4]) {
+  const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
+  const TextureLevel& lower = tex.levelInUse(m.level);
+  if (m.blended) {  // eq. 8.13: both levels' footprints in one kernel
+    const TextureLevel& upper = tex.levelInUse(m.level + 1);
+    return filter::trilinearQuad({lower.texels.data(), lower.width, lower.height},
+                                 {upper.texels.data(), upper.width, upper.height}, wrap, m.weight, c, lanes,
+                                 out);  // false: a coordinate beyond the kernel's range
   }
-  const TextureLevel& l = tex.levelInUse(level);  // GL_LINEAR on one level: filterQuadRgba8's kernel
-  if (!filter::bilinearQuad(l.texels.data(), l.width, l.height, tex.channels(),
-                            filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor), c, lanes, out))
-    filterQuadRgba8(l, s, tex.channels(), c, lanes, true, out);
+  // GL_LINEAR on one level: filterQuadRgba8's kernel
+  if (!filter::bilinearQuad(lower.texels.data(), lower.width, lower.height, tex.channels(), wrap, c, lanes, out))
+    filterQuadRgba8(lower, s, tex.channels(), c, lanes, true, out);
   return true;
+}
+
+// The common case of sampleQuad2D: returns false, having written nothing, for any other
+// texture or sampler, or where the kernels cannot take a coordinate.
+[[gnu::always_inline]] inline bool sampleQuadTrilinear(const Texture& tex, const SamplerState& s, const vec2 c[4],
+                                                       float bias, unsigned lanes, vec4 out[4]) {
+  if (!commonTrilinear(tex, s)) return false;
+  return sampleQuadLevels(tex, s, quadLevels(tex, s, c, bias), c, lanes, out);
 }
 
 // The lanes of a quad: the isotropic lookups share lambda and the levels. Every case but
@@ -573,6 +591,35 @@ void sampleChosenQuadRgba8(const Texture& tex, const SamplerState& s, const MipC
 void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], float bias, unsigned lanes,
                   vec4 out[4]) {
   if (!sampleQuadTrilinear(tex, s, c, bias, lanes, out)) sampleQuad2DGeneral(tex, s, c, bias, lanes, out);
+}
+
+// Two quads (lanes 0-3 and 4-7): in the common case, where both blend two levels, all sixteen
+// footprints in one kernel (filter::trilinearQuadPair); otherwise each quad as sampleQuad2D.
+void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8], float bias, unsigned lanes,
+                      vec4 out[8]) {
+  if (!commonTrilinear(tex, s)) {
+    sampleQuad2DGeneral(tex, s, c, bias, lanes & 0xfu, out);
+    sampleQuad2DGeneral(tex, s, c + 4, bias, (lanes >> 4) & 0xfu, out + 4);
+    return;
+  }
+  const QuadLevels m[2] = {quadLevels(tex, s, c, bias), quadLevels(tex, s, c + 4, bias)};
+  if (m[0].blended && m[1].blended) {
+    const TextureLevel* l[4] = {&tex.levelInUse(m[0].level), &tex.levelInUse(m[0].level + 1),
+                                &tex.levelInUse(m[1].level), &tex.levelInUse(m[1].level + 1)};
+    const filter::LevelRgba8 levels[4] = {{l[0]->texels.data(), l[0]->width, l[0]->height},
+                                          {l[1]->texels.data(), l[1]->width, l[1]->height},
+                                          {l[2]->texels.data(), l[2]->width, l[2]->height},
+                                          {l[3]->texels.data(), l[3]->width, l[3]->height}};
+    const float weight[2] = {m[0].weight, m[1].weight};
+    if (filter::trilinearQuadPair(levels, filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor), weight,
+                                  c, lanes, out))
+      return;
+  }
+  for (int q = 0; q < 2; ++q) {
+    const unsigned quadLanes = (lanes >> (4 * q)) & 0xfu;
+    if (!sampleQuadLevels(tex, s, m[q], c + 4 * q, quadLanes, out + 4 * q))
+      sampleQuad2DGeneral(tex, s, c + 4 * q, bias, quadLanes, out + 4 * q);
+  }
 }
 
 // Scales a derivative by the base level's size in each filtered dimension.
@@ -880,6 +927,10 @@ vec4 textureGrad(const Texture2D& tex, const SamplerState& s, vec2 c, vec2 dx, v
 void textureQuad(const Texture2D& tex, const SamplerState& s, const vec2 c[4], float bias, vec4 out[4],
                  unsigned lanes) {
   sampleQuad2D(tex, s, c, bias, lanes & 0xfu, out);
+}
+void textureQuadPair(const Texture2D& tex, const SamplerState& s, const vec2 c[8], float bias, vec4 out[8],
+                     unsigned lanes) {
+  sampleQuadPair2D(tex, s, c, bias, lanes & 0xffu, out);
 }
 void textureQuad(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, vec4 out[4],
                  unsigned lanes) {

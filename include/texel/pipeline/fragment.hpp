@@ -165,6 +165,29 @@ struct QuadFragment {
   }
 };
 
+// Two quads shaded in one call — a 4x2 stamp — for a shader's optional pair form:
+//   static void fragmentQuadPair(const Uniforms&, QuadPair<Varyings>& p, vec4 color[8]);
+// writes color[4 q + k] for each running lane k of p.quad[q], exactly what fragmentQuad gives
+// that lane, so that the rasterizer may shade any two quads of a draw either way. The quads
+// need not be neighbours, nor of one triangle: each carries its own built-ins. A pair lane
+// l is lane l % 4 of quad l / 4; what the lanes share per quad (lambda, the levels) is still
+// per quad, but the texture kernels run both quads in one pass (texture/sample.hpp).
+template <class V>
+struct QuadPair {
+  QuadFragment<V> quad[2];
+
+  unsigned lanes() const { return quad[0].lanes | quad[1].lanes << 4; }  // bit l: pair lane l runs
+  bool runs(int l) const { return quad[l >> 2].runs(l & 3); }
+  const V& in(int l) const { return quad[l >> 2].in(l & 3); }
+  void discard(int l) { quad[l >> 2].discard(l & 3); }
+  // fn(l) for each running pair lane, in lane order.
+  template <class Fn>
+  void forEachLane(Fn&& fn) const {
+    for (int l = 0; l < 8; ++l)
+      if (runs(l)) fn(l);
+  }
+};
+
 // What a vertex shader writes besides its varyings: gl_Position and gl_PointSize.
 struct VertexOut {
   vec4 position{0, 0, 0, 1};  // gl_Position, clip space

@@ -210,6 +210,7 @@ struct QuadPixels {
   float* depth[2];
   uint32_t* color[2];
 
+  QuadPixels() = default;
   QuadPixels(const PixelTarget& p, int qx, int qy) {
     const size_t bottom = p.offset(qx, qy), top = qy < p.lastRow ? bottom + p.pitch : bottom;
     depth[0] = p.depth + top;
@@ -243,26 +244,47 @@ enum class QuadPass {
              // (hidden_surface.hpp): shading and colour writes only
 };
 
-// Interpolates, tests and shades one quad whose lanes in `mask` are covered; e holds the
-// edge functions at the centre of its bottom-left pixel (lane 2).
+// Whether a shader has the optional pair form (QuadPair in fragment.hpp), which the
+// rasterizer then calls on two quads at a time.
+template <class Shader>
+concept HasQuadPairForm = HasQuadForm<Shader> && requires(const typename Shader::Uniforms& u,
+                                                           QuadPair<typename Shader::Varyings>& p, vec4* colors) {
+  Shader::fragmentQuadPair(u, p, colors);
+};
+
+// A quad interpolated and depth-tested, ready to shade: its lanes' varyings (each lane's
+// struct, and each float across the lanes for the quad form), depth and 1/w, and the lanes
+// that run.
+template <class Shader, int N>
+struct PreparedQuad {
+  std::array<typename Shader::Varyings, 4> quad;
+  Lanes4 varyingLanes[N > 0 ? N : 1];
+  float z[4], oneOverW[4];
+  unsigned live;
+  int qx, qy;
+  QuadPixels px;
+};
+
+// Interpolates and depth-tests one quad whose lanes in `mask` are covered; e holds the edge
+// functions at the centre of its bottom-left pixel (lane 2). Returns false where no lane
+// passes the depth test (Forward).
 template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
-void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const DrawState& st,
-               const typename Shader::Uniforms& u, const PixelTarget& target, int qx, int qy, const int64_t e[3],
-               const EdgeSteps& steps, unsigned mask, std::array<typename Shader::Varyings, 4>& quad,
-               QuadScratch& scratch) {
-  using V = typename Shader::Varyings;
-  static constexpr Qualifiers<V> kQualifiers = shaderQualifiers<Shader>();
+bool prepareQuad(const LanePlanes<N>& planes, const DrawState& st, const PixelTarget& target, int qx, int qy,
+                 const int64_t e[3], const EdgeSteps& steps, unsigned mask, PreparedQuad<Shader, N>& p) {
+  static constexpr Qualifiers<typename Shader::Varyings> kQualifiers = shaderQualifiers<Shader>();
   const bool perspective = st.perspective == PerspectiveHint::Nicest;
 
   // Interpolate all four lanes (helpers included), the lanes side by side (quad_lanes.hpp).
   const QuadDepth d = QuadDepth::of(planes, e, steps);
   const Lanes4 l1 = d.l1, l2 = d.l2;
   const Lanes4 l0 = Lanes4::splat(1.0f) - l1 - l2;
-  const QuadPixels px(target, qx, qy);
-  unsigned live = mask;
+  p.px = QuadPixels(target, qx, qy);
+  p.qx = qx;
+  p.qy = qy;
+  p.live = mask;
   if constexpr (kPass == QuadPass::Forward) {
-    live = depthTest(st, px, d.z, mask);
-    if (!live) return;
+    p.live = depthTest(st, p.px, d.z, mask);
+    if (!p.live) return false;
   }
   const Lanes4 p0 = l0 * planes.invW0, p1 = l1 * planes.invW1, p2 = l2 * planes.invW2;
   const Lanes4 sum = p0 + p1 + p2;
@@ -270,10 +292,8 @@ void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const D
   // clipping) the screen-space ones stand in.
   const Mask4 finiteSum = (sum > Lanes4::splat(0.0f)) & (sum < Lanes4::splat(3.0e38f));
   const Lanes4 b1 = select(finiteSum, p1 / sum, l1), b2 = select(finiteSum, p2 / sum, l2);
-  float z[4], oneOverW[4];
-  d.z.store(z);
-  sum.store(oneOverW);
-  [[maybe_unused]] Lanes4 varyingLanes[N > 0 ? N : 1];  // the varyings across the lanes, for the quad form
+  d.z.store(p.z);
+  sum.store(p.oneOverW);
   if constexpr (N > 0) {
     // Varying k of lane l is float k of quad[l] (Varyings is a struct of floats): four
     // varyings at a time are transposed from across the lanes into each lane's struct.
@@ -283,11 +303,11 @@ void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const D
       const bool smooth = q == Qualifier::Smooth && perspective;
       return planes.a0[k] + (smooth ? b1 : l1) * planes.d1[k] + (smooth ? b2 : l2) * planes.d2[k];
     };
-    unsigned char* lanesOut[4] = {reinterpret_cast<unsigned char*>(&quad[0]), reinterpret_cast<unsigned char*>(&quad[1]),
-                                  reinterpret_cast<unsigned char*>(&quad[2]), reinterpret_cast<unsigned char*>(&quad[3])};
+    unsigned char* lanesOut[4] = {reinterpret_cast<unsigned char*>(&p.quad[0]), reinterpret_cast<unsigned char*>(&p.quad[1]),
+                                  reinterpret_cast<unsigned char*>(&p.quad[2]), reinterpret_cast<unsigned char*>(&p.quad[3])};
     int k = 0;
     for (; k + 4 <= N; k += 4) {
-      Lanes4* v = varyingLanes + k;
+      Lanes4* v = p.varyingLanes + k;
       for (int j = 0; j < 4; ++j) v[j] = varying(k + j);
       float values[4][4];  // [lane][j]: varying k + j
       storeTransposed(v, values);
@@ -295,59 +315,103 @@ void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const D
     }
     for (; k < N; ++k) {
       float lanes[4];
-      varyingLanes[k] = varying(k);
-      varyingLanes[k].store(lanes);
+      p.varyingLanes[k] = varying(k);
+      p.varyingLanes[k].store(lanes);
       for (int l = 0; l < 4; ++l) std::memcpy(lanesOut[l] + sizeof(float) * size_t(k), &lanes[l], sizeof(float));
     }
   }
+  return true;
+}
+
+// The quad form's view of a prepared quad of triangle t.
+template <class Shader, int N>
+QuadFragment<typename Shader::Varyings> quadFragment(const setup::Triangle<N>& t, const PreparedQuad<Shader, N>& p) {
+  QuadFragment<typename Shader::Varyings> q;
+  q.quad = &p.quad;
+  q.lanes = p.live;
+  q.x = p.qx;
+  q.y = p.qy;
+  q.z = p.z;
+  q.oneOverW = p.oneOverW;
+  q.frontFacing = t.frontFacing;
+  q.isPoint = t.isPoint;
+  q.pointX = t.pointX;
+  q.pointY = t.pointY;
+  q.pointSize = t.pointSize;
+  q.varyingLanes = p.varyingLanes;
+  return q;
+}
+
+// The per-fragment operations of a shaded quad's lanes that ran and kept their fragment
+// (live, less `discarded`): depth write (Forward), blend, colour write.
+template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
+void writeQuad(const DrawState& st, const PreparedQuad<Shader, N>& p, const vec4 colors[4], unsigned discarded) {
+  const unsigned written = p.live & ~discarded;
+  if (!written) return;
+  if (kPass == QuadPass::Forward && st.depth.test && st.depth.write) writeLanes(p.px.depth, p.z, written);
+  if (!st.colorWrite) return;
+  uint32_t packed[4];
+  if (st.blend.enabled) {
+    for (int l = 0; l < 4; ++l)
+      if (written & (1u << l))
+        packed[l] = packRGBA8(blend(st.blend, colors[l], unpackRGBA8(p.px.color[l >> 1][l & 1])));
+  } else {
+    packRGBA8(colors, packed);
+  }
+  writeLanes(p.px.color, packed, written);
+}
+
+// Shades a prepared quad of triangle t, by the shader's quad form or lane by lane, and writes it.
+template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
+void shadePrepared(const setup::Triangle<N>& t, const DrawState& st, const typename Shader::Uniforms& u,
+                   PreparedQuad<Shader, N>& p, QuadScratch& scratch) {
+  using V = typename Shader::Varyings;
   vec4 colors[4] = {};  // lanes that do not run stay 0 (packRGBA8 converts all four)
   unsigned discarded = 0;
   if constexpr (HasQuadForm<Shader>) {  // the shader's quad form: all running lanes in one call
-    QuadFragment<V> q;
-    q.quad = &quad;
-    q.lanes = live;
-    q.x = qx;
-    q.y = qy;
-    q.z = z;
-    q.oneOverW = oneOverW;
-    q.frontFacing = t.frontFacing;
-    q.isPoint = t.isPoint;
-    q.pointX = t.pointX;
-    q.pointY = t.pointY;
-    q.pointSize = t.pointSize;
-    q.varyingLanes = varyingLanes;
+    QuadFragment<V> q = quadFragment(t, p);
     Shader::fragmentQuad(u, q, colors);
     discarded = q.discarded;
   } else {
     scratch.used = 0;
-    scratch.lanes = live;
+    scratch.lanes = p.live;
     for (int l = 0; l < 4; ++l) {
-      if (!(live & (1u << l))) continue;
+      if (!(p.live & (1u << l))) continue;
       Fragment<V> f;
-      f.quad = &quad;
+      f.quad = &p.quad;
       f.lane = l;
       f.scratch = &scratch;
-      f.fragCoord = vec4(float(qx + kLaneDX[l]) + 0.5f, float(qy + kLaneDY[l]) + 0.5f, z[l], oneOverW[l]);
+      f.fragCoord = vec4(float(p.qx + kLaneDX[l]) + 0.5f, float(p.qy + kLaneDY[l]) + 0.5f, p.z[l], p.oneOverW[l]);
       f.frontFacing = t.frontFacing;
       if (t.isPoint) f.pointCoord = pointCoordOf(f.fragCoord, t.pointX, t.pointY, t.pointSize);
       colors[l] = Shader::fragment(u, f);
       if (f.discarded) discarded |= 1u << l;
     }
   }
-  // The per-fragment operations of the lanes that ran and kept their fragment: depth write,
-  // blend, colour write.
-  const unsigned written = live & ~discarded;
-  if (!written) return;
-  if (kPass == QuadPass::Forward && st.depth.test && st.depth.write) writeLanes(px.depth, z, written);
-  if (!st.colorWrite) return;
-  uint32_t packed[4];
-  if (st.blend.enabled) {
-    for (int l = 0; l < 4; ++l)
-      if (written & (1u << l)) packed[l] = packRGBA8(blend(st.blend, colors[l], unpackRGBA8(px.color[l >> 1][l & 1])));
-  } else {
-    packRGBA8(colors, packed);
-  }
-  writeLanes(px.color, packed, written);
+  writeQuad<Shader, N, kPass>(st, p, colors, discarded);
+}
+
+// Shades two prepared quads (of triangles t0 and t1) in one call of the shader's pair form,
+// and writes them. The caller pairs only quads whose order does not matter: no pixel in
+// common, and no depth test of one that the other's depth write could change.
+template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
+void shadePreparedPair(const setup::Triangle<N>& t0, const setup::Triangle<N>& t1, const DrawState& st,
+                       const typename Shader::Uniforms& u, PreparedQuad<Shader, N>& p0, PreparedQuad<Shader, N>& p1) {
+  QuadPair<typename Shader::Varyings> pair{{quadFragment(t0, p0), quadFragment(t1, p1)}};
+  vec4 colors[8] = {};
+  Shader::fragmentQuadPair(u, pair, colors);
+  writeQuad<Shader, N, kPass>(st, p0, colors, pair.quad[0].discarded);
+  writeQuad<Shader, N, kPass>(st, p1, colors + 4, pair.quad[1].discarded);
+}
+
+// Interpolates, tests and shades one quad whose lanes in `mask` are covered; e holds the
+// edge functions at the centre of its bottom-left pixel (lane 2).
+template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
+void shadeQuad(const setup::Triangle<N>& t, const LanePlanes<N>& planes, const DrawState& st,
+               const typename Shader::Uniforms& u, const PixelTarget& target, int qx, int qy, const int64_t e[3],
+               const EdgeSteps& steps, unsigned mask, PreparedQuad<Shader, N>& p, QuadScratch& scratch) {
+  if (prepareQuad<Shader, N, kPass>(planes, st, target, qx, qy, e, steps, mask, p))
+    shadePrepared<Shader, N, kPass>(t, st, u, p, scratch);
 }
 
 // Narrows [lo, hi], a span of quads j of a quad row, to the quads where an edge's value
@@ -486,17 +550,33 @@ void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const T
 }
 
 // Rasterizes the triangle over the tile: every covered quad interpolated, depth-tested,
-// shaded and written in turn.
+// shaded and written in turn — or, for a shader with a pair form, two quads at a time (the
+// quads of one triangle share no pixel, so one's depth write cannot change the other's test).
 template <class Shader, int N>
 void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const DrawState& st,
                        const typename Shader::Uniforms& u, const PixelTarget& target) {
-  std::array<typename Shader::Varyings, 4> quad;
-  QuadScratch scratch;
   const LanePlanes<N> planes = LanePlanes<N>::template of<Shader>(t);
   const EdgeSteps steps = EdgeSteps::of(t);
-  forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
-    shadeQuad<Shader, N>(t, planes, st, u, target, qx, qy, e, steps, mask, quad, scratch);
-  });
+  if constexpr (HasQuadPairForm<Shader>) {
+    PreparedQuad<Shader, N> pending[2];
+    int count = 0;
+    forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
+      if (!prepareQuad<Shader, N>(planes, st, target, qx, qy, e, steps, mask, pending[count])) return;
+      if (++count < 2) return;
+      shadePreparedPair<Shader, N>(t, t, st, u, pending[0], pending[1]);
+      count = 0;
+    });
+    if (count) {
+      QuadScratch scratch;
+      shadePrepared<Shader, N>(t, st, u, pending[0], scratch);
+    }
+  } else {
+    PreparedQuad<Shader, N> quad;
+    QuadScratch scratch;
+    forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
+      shadeQuad<Shader, N>(t, planes, st, u, target, qx, qy, e, steps, mask, quad, scratch);
+    });
+  }
 }
 
 }  // namespace texel::raster

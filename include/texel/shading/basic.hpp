@@ -40,6 +40,16 @@ void baseColor(const MaterialUniforms& u, const QuadFragment<V>& q, vec2 V::*uv,
   }
 }
 
+// The same for each running lane of a pair of quads (QuadPair): both quads' lookups at once.
+template <class V>
+void baseColor(const MaterialUniforms& u, const QuadPair<V>& p, vec2 V::*uv, vec4 color[8]) {
+  if (u.texture) {
+    texture(*u.texture, u.sampler, p, uv, color);
+  } else {
+    for (int l = 0; l < 8; ++l) color[l] = u.baseColor;
+  }
+}
+
 // The lit colour of each running lane of a quad, as the shaders' lit() makes it:
 // vec4(vec3(c) * diffuse + specular, c.a).
 template <class V>
@@ -60,6 +70,9 @@ struct Unlit {
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return baseColor(u, f, &Varyings::uv); }
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
     baseColor(u, q, &Varyings::uv, color);
+  }
+  static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
+    baseColor(u, p, &Varyings::uv, color);
   }
 };
 
@@ -90,13 +103,21 @@ struct Flat {
     const vec3 N = faceNormal(f.dFdx(&Varyings::eyePos), f.dFdy(&Varyings::eyePos));
     return lit(u, N, f.in().eyePos, baseColor(u, f, &Varyings::uv));
   }
-  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+  // lit() on the four lanes of a quad at once: the face normal turned towards each lane's viewer.
+  static void light(const Uniforms& u, const QuadFragment<Varyings>& q, vec4 color[4]) {
     const vec3 n = faceNormal(q.dFdx(&Varyings::eyePos), q.dFdy(&Varyings::eyePos));
-    baseColor(u, q, &Varyings::uv, color);
-    // lit() on the four lanes at once: the face normal turned towards each lane's viewer.
     const Vec3x4 p = q.inQuad(&Varyings::eyePos), N = Vec3x4::splat(n);
     const Vec3x4 facing = select(dot(N, p) > Lanes4::splat(0.0f), -N, N);
     applyPhong(phong(u.light, facing, normalize(-p), q.lanes), q, color);
+  }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+    baseColor(u, q, &Varyings::uv, color);
+    light(u, q, color);
+  }
+  static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
+    baseColor(u, p, &Varyings::uv, color);
+    light(u, p.quad[0], color);
+    light(u, p.quad[1], color + 4);
   }
 };
 
@@ -122,6 +143,10 @@ struct Gouraud {
     baseColor(u, q, &Varyings::uv, color);
     q.forEachLane([&](int l) { color[l] = lit(q.in(l), color[l]); });
   }
+  static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
+    baseColor(u, p, &Varyings::uv, color);
+    p.forEachLane([&](int l) { color[l] = lit(p.in(l), color[l]); });
+  }
 };
 
 struct Phong {
@@ -146,14 +171,22 @@ struct Phong {
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     return lit(u, f.in(), f.frontFacing, baseColor(u, f, &Varyings::uv));
   }
-  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
-    baseColor(u, q, &Varyings::uv, color);
-    // lit() on the four lanes at once.
+  // lit() on the four lanes of a quad at once.
+  static void light(const Uniforms& u, const QuadFragment<Varyings>& q, vec4 color[4]) {
     const Vec3x4 n = q.inQuad(&Varyings::normal);
     const Lanes4 len = length(n);
     Vec3x4 N = select(len > Lanes4::splat(0.0f), n / len, Vec3x4::splat(vec3(0, 0, 1)));
     if (!q.frontFacing) N = -N;
     applyPhong(phong(u.light, N, normalize(-q.inQuad(&Varyings::eyePos)), q.lanes), q, color);
+  }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+    baseColor(u, q, &Varyings::uv, color);
+    light(u, q, color);
+  }
+  static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
+    baseColor(u, p, &Varyings::uv, color);
+    light(u, p.quad[0], color);
+    light(u, p.quad[1], color + 4);
   }
 };
 

@@ -77,6 +77,10 @@ vec2 textureQueryLod(const TextureCube& tex, const SamplerState& s, vec3 directi
 // k: lane k) are written.
 void textureQuad(const Texture2D& tex, const SamplerState& s, const vec2 c[4], float bias, vec4 out[4],
                  unsigned lanes = 0xfu);
+// Two quads at once (a 4x2 stamp): c[0..3] and c[4..7], lanes bits 0-3 and 4-7;
+// out[4 q + k] == textureQuad(tex, s, c + 4 q, bias, ...)'s out[k] bit for bit.
+void textureQuadPair(const Texture2D& tex, const SamplerState& s, const vec2 c[8], float bias, vec4 out[8],
+                     unsigned lanes = 0xffu);
 // The same on a cube map: out[k] == textureGrad(tex, s, r[k], r[1] - r[0], r[0] - r[2], bias)
 // bit for bit (each lane its own lambda, from its own direction).
 void textureQuad(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, vec4 out[4],
@@ -179,6 +183,28 @@ template <class Tex, class V, class C>
 void texture(const Tex& tex, const SamplerState& s, const QuadFragment<V>& q, C V::*coord, vec4 out[4],
              float bias = 0.0f) {
   texture(tex, s, q, [coord](const V& v) { return v.*coord; }, out, bias);
+}
+// texture() in a shader's pair form (QuadPair, fragment.hpp): out[4 q + k] for each running
+// lane k of quad q, exactly what the quad form's texture() gives it. A 2D texture's two quads
+// are looked up together (textureQuadPair); other targets quad by quad.
+template <class Tex, class V, class Fn>
+  requires std::is_invocable_v<Fn, const V&>
+void texture(const Tex& tex, const SamplerState& s, const QuadPair<V>& p, Fn&& coord, vec4 out[8],
+             float bias = 0.0f) {
+  using C = std::decay_t<std::invoke_result_t<Fn, const V&>>;
+  if constexpr (std::is_same_v<Tex, Texture2D> && std::is_same_v<C, vec2>) {
+    vec2 c[8];
+    for (int l = 0; l < 8; ++l) c[l] = coord(p.in(l));
+    textureQuadPair(tex, s, c, bias, out, p.lanes());
+  } else {
+    texture(tex, s, p.quad[0], coord, out, bias);
+    texture(tex, s, p.quad[1], coord, out + 4, bias);
+  }
+}
+template <class Tex, class V, class C>
+void texture(const Tex& tex, const SamplerState& s, const QuadPair<V>& p, C V::*coord, vec4 out[8],
+             float bias = 0.0f) {
+  texture(tex, s, p, [coord](const V& v) { return v.*coord; }, out, bias);
 }
 // textureQueryLod in a fragment shader.
 template <class V>

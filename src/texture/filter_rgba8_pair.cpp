@@ -1,0 +1,188 @@
+// GL_LINEAR_MIPMAP_LINEAR for two quads at once — a 4x2 stamp — on AVX-512 (see
+// filter_rgba8.hpp, trilinearQuadPair). Sixteen lanes to a 512-bit register: lane 4 m + k is
+// lane k of the quad on level m of `levels` (quad 0's lower and upper level, then quad 1's),
+// so that the coordinate arithmetic, the wrap, the gathers' addresses and the Q15 filter run
+// once for both quads, each lane exactly as trilinearQuad's kernel computes it. Compiled with
+// -ffp-contract=off, like filter_rgba8.cpp, so that no multiply-add is fused.
+#include "filter_rgba8.hpp"
+
+#if defined(__x86_64__)
+// GCC 12's AVX-512 headers start many intrinsics from _mm512_undefined_*, which its
+// uninitialized-use warnings flag wherever they are inlined: off for this file.
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+#endif
+
+namespace texel::filter {
+
+#if defined(__x86_64__)
+
+#define TEXEL_AVX512 __attribute__((target("avx512f,avx512bw,avx512vl,avx512dq")))
+
+namespace {
+
+// Each level's value in its four lanes: v[m] in lanes 4 m .. 4 m + 3.
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512i perLevel(int v0, int v1, int v2, int v3) {
+  const __m512i spread = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+  return _mm512_permutexvar_epi32(spread, _mm512_castsi128_si512(_mm_setr_epi32(v0, v1, v2, v3)));
+}
+
+// Q15 lerps on 16-bit lanes, x + mulhrs(y - x, w) (filter_rgba8.hpp's lerpFixed).
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512i lerpQ15(__m512i x, __m512i y, __m512i w) {
+  return _mm512_add_epi16(x, _mm512_mulhrs_epi16(_mm512_sub_epi16(y, x), w));
+}
+
+// The bytes of each 128-bit quarter's dwords 0, 1 (low) or 2, 3 (high) as Q15 values.
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512i q15Low(__m512i t) {
+  return _mm512_slli_epi16(_mm512_unpacklo_epi8(t, _mm512_setzero_si512()), 7);
+}
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512i q15High(__m512i t) {
+  return _mm512_slli_epi16(_mm512_unpackhi_epi8(t, _mm512_setzero_si512()), 7);
+}
+
+// Sixteen Q15 values (four footprints' RGBA) as floats: v / 32640 as kFixedToFloat computes it.
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512 q15ToFloat(__m256i q) {
+  return _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_cvtepu16_epi32(q)), _mm512_set1_ps(kFixedToFloat));
+}
+
+// Eq. 8.13's blend of a filtered register (sumLow or sumHigh): as floats, its first half is
+// quad 0's two footprints on its lower level, then on its upper; its second half quad 1's.
+// (1 - w) lower + w upper, as sample.cpp writes it; the lanes' colours in the quarters' order
+// (quad 0's two lanes, then quad 1's).
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512 q15Blend(__m512i sum, __m512 weightLower, __m512 weightUpper) {
+  const __m512 quad0 = q15ToFloat(_mm512_castsi512_si256(sum)), quad1 = q15ToFloat(_mm512_extracti64x4_epi64(sum, 1));
+  const __m512 lower = _mm512_shuffle_f32x4(quad0, quad1, _MM_SHUFFLE(1, 0, 1, 0));
+  const __m512 upper = _mm512_shuffle_f32x4(quad0, quad1, _MM_SHUFFLE(3, 2, 3, 2));
+  return _mm512_add_ps(_mm512_mul_ps(weightLower, lower), _mm512_mul_ps(weightUpper, upper));
+}
+
+// The 64-bit addresses of texel offsets o (in texels) of lanes 0-7 (half 0) or 8-15 (half 1),
+// each lane's on its own level's texels.
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512i addresses(__m512i base, __m256i o) {
+  return _mm512_add_epi64(base, _mm512_slli_epi64(_mm512_cvtepu32_epi64(o), 2));
+}
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512i gatherTexels(__m512i baseLow, __m512i baseHigh, __m512i o) {
+  const __m256i low = _mm512_i64gather_epi32(addresses(baseLow, _mm512_castsi512_si256(o)), nullptr, 1);
+  const __m256i high = _mm512_i64gather_epi32(addresses(baseHigh, _mm512_extracti64x4_epi64(o, 1)), nullptr, 1);
+  return _mm512_inserti64x4(_mm512_castsi256_si512(low), high, 1);
+}
+
+// Stores one 128-bit quarter of v to out[lane] where lane runs.
+[[gnu::always_inline]] TEXEL_AVX512 inline void storeQuarters(__m512 v, const int lane[4], unsigned lanes, vec4 out[8]) {
+  alignas(64) float f[16];
+  _mm512_store_ps(f, v);
+  for (int i = 0; i < 4; ++i)
+    if (lanes & (1u << lane[i])) _mm_storeu_ps(&out[lane[i]].x, _mm_load_ps(f + 4 * i));
+}
+
+}  // namespace
+
+TEXEL_AVX512 bool trilinearQuadPairAvx512(const LevelRgba8 levels[4], const float weight[2], const vec2 c[8],
+                                          unsigned lanes, vec4 out[8]) {
+  // Each lane's coordinate: lanes 4 m + k take quad (m / 2)'s c[k].
+  const __m512 xy = _mm512_loadu_ps(&c[0].x);  // x0 y0 x1 y1 ... x7 y7
+  const __m512i xIndex = _mm512_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6, 8, 10, 12, 14, 8, 10, 12, 14);
+  const __m512 cx = _mm512_permutexvar_ps(xIndex, xy);
+  const __m512 cy = _mm512_permutexvar_ps(_mm512_add_epi32(xIndex, _mm512_set1_epi32(1)), xy);
+  const __m512i width = perLevel(levels[0].width, levels[1].width, levels[2].width, levels[3].width);
+  const __m512i height = perLevel(levels[0].height, levels[1].height, levels[2].height, levels[3].height);
+  const __m512 half = _mm512_set1_ps(0.5f);
+  const __m512 x = _mm512_sub_ps(_mm512_mul_ps(cx, _mm512_cvtepi32_ps(width)), half);
+  const __m512 y = _mm512_sub_ps(_mm512_mul_ps(cy, _mm512_cvtepi32_ps(height)), half);
+  // floorToInt's range, |x| < 2^30 (false for NaN), on every lane that runs, on each level.
+  const __m512 range = _mm512_set1_ps(1073741824.0f);
+  const __mmask16 inside = _mm512_cmp_ps_mask(_mm512_abs_ps(x), range, _CMP_LT_OQ) &
+                           _mm512_cmp_ps_mask(_mm512_abs_ps(y), range, _CMP_LT_OQ);
+  const unsigned quad0 = lanes & 0xfu, quad1 = (lanes >> 4) & 0xfu;
+  const unsigned running = quad0 | quad0 << 4 | quad1 << 8 | quad1 << 12;
+  if ((unsigned(inside) & running) != running) return false;
+  // floor: truncate, then step down where that went up (a lane that does not run may hold any
+  // index; the masks below make it a texel).
+  const __m512i ones = _mm512_set1_epi32(1);
+  const __m512i tx = _mm512_cvttps_epi32(x), ty = _mm512_cvttps_epi32(y);
+  const __m512i i0 = _mm512_mask_sub_epi32(tx, _mm512_cmp_ps_mask(x, _mm512_cvtepi32_ps(tx), _CMP_LT_OQ), tx, ones);
+  const __m512i j0 = _mm512_mask_sub_epi32(ty, _mm512_cmp_ps_mask(y, _mm512_cvtepi32_ps(ty), _CMP_LT_OQ), ty, ones);
+  // fracOf: x - floor(x) where it lies in [0, 1), else 0.
+  const __m512 one = _mm512_set1_ps(1.0f), zero = _mm512_setzero_ps();
+  __m512 a = _mm512_sub_ps(x, _mm512_cvtepi32_ps(i0)), b = _mm512_sub_ps(y, _mm512_cvtepi32_ps(j0));
+  a = _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(a, zero, _CMP_GE_OQ) & _mm512_cmp_ps_mask(a, one, _CMP_LT_OQ), a);
+  b = _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(b, zero, _CMP_GE_OQ) & _mm512_cmp_ps_mask(b, one, _CMP_LT_OQ), b);
+  // GL_REPEAT on sides that are powers of two: a mask (table 8.20); rows by a shift.
+  const __m512i lastX = _mm512_sub_epi32(width, ones), lastY = _mm512_sub_epi32(height, ones);
+  const __m512i ia = _mm512_and_si512(i0, lastX), ib = _mm512_and_si512(_mm512_add_epi32(i0, ones), lastX);
+  const __m512i ja = _mm512_and_si512(j0, lastY), jb = _mm512_and_si512(_mm512_add_epi32(j0, ones), lastY);
+  const __m512i shift = perLevel(__builtin_ctz(unsigned(levels[0].width)), __builtin_ctz(unsigned(levels[1].width)),
+                                 __builtin_ctz(unsigned(levels[2].width)), __builtin_ctz(unsigned(levels[3].width)));
+  const __m512i ra = _mm512_sllv_epi32(ja, shift), rb = _mm512_sllv_epi32(jb, shift);
+  // Lanes 0-7 read levels 0 and 1, lanes 8-15 levels 2 and 3.
+  const auto address = [](const uint32_t* p) { return static_cast<long long>(reinterpret_cast<uintptr_t>(p)); };
+  const long long p0 = address(levels[0].texels), p1 = address(levels[1].texels);
+  const long long p2 = address(levels[2].texels), p3 = address(levels[3].texels);
+  const __m512i baseLow = _mm512_setr_epi64(p0, p0, p0, p0, p1, p1, p1, p1);
+  const __m512i baseHigh = _mm512_setr_epi64(p2, p2, p2, p2, p3, p3, p3, p3);
+  __m512i t00, t10, t01, t11;
+  if (_mm512_cmpeq_epi32_mask(ib, _mm512_add_epi32(ia, ones)) == 0xffff) {
+    // Every lane's (i0, j) and (i0 + 1, j) are neighbours: one 64-bit element brings both.
+    const __m512i row0 = _mm512_add_epi32(ra, ia), row1 = _mm512_add_epi32(rb, ia);
+    const __m512i r0Low = _mm512_i64gather_epi64(addresses(baseLow, _mm512_castsi512_si256(row0)), nullptr, 1);
+    const __m512i r0High = _mm512_i64gather_epi64(addresses(baseHigh, _mm512_extracti64x4_epi64(row0, 1)), nullptr, 1);
+    const __m512i r1Low = _mm512_i64gather_epi64(addresses(baseLow, _mm512_castsi512_si256(row1)), nullptr, 1);
+    const __m512i r1High = _mm512_i64gather_epi64(addresses(baseHigh, _mm512_extracti64x4_epi64(row1, 1)), nullptr, 1);
+    // Even dwords are the left texels, odd the right.
+    const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+    const __m512i odds = _mm512_add_epi32(evens, ones);
+    t00 = _mm512_permutex2var_epi32(r0Low, evens, r0High);
+    t10 = _mm512_permutex2var_epi32(r0Low, odds, r0High);
+    t01 = _mm512_permutex2var_epi32(r1Low, evens, r1High);
+    t11 = _mm512_permutex2var_epi32(r1Low, odds, r1High);
+  } else {
+    t00 = gatherTexels(baseLow, baseHigh, _mm512_add_epi32(ra, ia));
+    t10 = gatherTexels(baseLow, baseHigh, _mm512_add_epi32(ra, ib));
+    t01 = gatherTexels(baseLow, baseHigh, _mm512_add_epi32(rb, ia));
+    t11 = gatherTexels(baseLow, baseHigh, _mm512_add_epi32(rb, ib));
+  }
+  // The filter (eq. 8.11) in Q15: each 128-bit quarter is one level; "low" holds footprints 0
+  // and 1 of the level, "high" footprints 2 and 3, each fraction spread over its texel's
+  // four channels.
+  const __m512i spreadLow = _mm512_broadcast_i32x4(_mm_setr_epi8(0, 1, 0, 1, 0, 1, 0, 1, 4, 5, 4, 5, 4, 5, 4, 5));
+  const __m512i spreadHigh =
+      _mm512_broadcast_i32x4(_mm_setr_epi8(8, 9, 8, 9, 8, 9, 8, 9, 12, 13, 12, 13, 12, 13, 12, 13));
+  const __m512 scale = _mm512_set1_ps(32768.0f);
+  const __m512i wa = _mm512_cvttps_epi32(_mm512_mul_ps(a, scale)), wb = _mm512_cvttps_epi32(_mm512_mul_ps(b, scale));
+  const __m512i faLow = _mm512_shuffle_epi8(wa, spreadLow), faHigh = _mm512_shuffle_epi8(wa, spreadHigh);
+  const __m512i sumLow = lerpQ15(lerpQ15(q15Low(t00), q15Low(t10), faLow), lerpQ15(q15Low(t01), q15Low(t11), faLow),
+                                 _mm512_shuffle_epi8(wb, spreadLow));
+  const __m512i sumHigh =
+      lerpQ15(lerpQ15(q15High(t00), q15High(t10), faHigh), lerpQ15(q15High(t01), q15High(t11), faHigh),
+              _mm512_shuffle_epi8(wb, spreadHigh));
+  // Eq. 8.13's weights, quad 0's in the first half, quad 1's in the second.
+  const float w0 = weight[0], w1 = weight[1];
+  const __m512 weightLower = _mm512_setr_ps(1.0f - w0, 1.0f - w0, 1.0f - w0, 1.0f - w0, 1.0f - w0, 1.0f - w0,
+                                            1.0f - w0, 1.0f - w0, 1.0f - w1, 1.0f - w1, 1.0f - w1, 1.0f - w1,
+                                            1.0f - w1, 1.0f - w1, 1.0f - w1, 1.0f - w1);
+  const __m512 weightUpper =
+      _mm512_setr_ps(w0, w0, w0, w0, w0, w0, w0, w0, w1, w1, w1, w1, w1, w1, w1, w1);
+  const __m512 low = q15Blend(sumLow, weightLower, weightUpper), high = q15Blend(sumHigh, weightLower, weightUpper);
+  if ((lanes & 0xffu) == 0xffu) {
+    _mm256_storeu_ps(&out[0].x, _mm512_castps512_ps256(low));
+    _mm256_storeu_ps(&out[4].x, _mm512_extractf32x8_ps(low, 1));
+    _mm256_storeu_ps(&out[2].x, _mm512_castps512_ps256(high));
+    _mm256_storeu_ps(&out[6].x, _mm512_extractf32x8_ps(high, 1));
+  } else {
+    static constexpr int kLowLanes[4] = {0, 1, 4, 5}, kHighLanes[4] = {2, 3, 6, 7};
+    storeQuarters(low, kLowLanes, lanes, out);
+    storeQuarters(high, kHighLanes, lanes, out);
+  }
+  return true;
+}
+
+#undef TEXEL_AVX512
+
+#else
+
+bool trilinearQuadPairAvx512(const LevelRgba8*, const float*, const vec2*, unsigned, vec4*) { return false; }
+
+#endif
+
+}  // namespace texel::filter
