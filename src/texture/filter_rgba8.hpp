@@ -187,6 +187,23 @@ inline bool trilinearQuadCube(CubeLevelRgba8 lower, CubeLevelRgba8 upper, const 
   return false;  // the scalar loop in sample.cpp is the reference
 }
 
+// trilinearQuadCube for two quads at once: quad q (face[4q + k], s[4q + k], t[4q + k],
+// weight[4q + k] for its lane k; bits 4q .. 4q + 3 of `lanes`) on levels[2q] (lower) and
+// levels[2q + 1] (upper). out[4q + k] is exactly what trilinearQuadCube gives that lane, all
+// sixteen footprints in 512-bit registers (filter_rgba8_pair.cpp). Only with AVX-512; returns
+// false (nothing written) otherwise, or where trilinearQuadCube would for either quad.
+bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], const int face[8], const float s[8],
+                                 const float t[8], const float weight[8], unsigned lanes, vec4 out[8]);
+
+inline bool trilinearQuadPairCube(const CubeLevelRgba8 levels[4], const int face[8], const float s[8],
+                                  const float t[8], const float weight[8], unsigned lanes, vec4 out[8]) {
+#if defined(__x86_64__)
+  if (simd::active() == simd::Level::AVX512) return trilinearQuadPairCubeAvx512(levels, face, s, t, weight, lanes, out);
+#endif
+  return false;
+}
+
+
 inline vec4 bilinearRgba8(const uint32_t texels[4], float a, float b) {
 #if defined(__x86_64__)
   switch (simd::active()) {

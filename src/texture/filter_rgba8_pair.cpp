@@ -76,6 +76,95 @@ namespace {
     if (lanes & (1u << lane[i])) _mm_storeu_ps(&out[lane[i]].x, _mm_load_ps(f + 4 * i));
 }
 
+// Each lane's two texels (i0, j) and (i0 + 1, j), neighbours in memory, of the rows at
+// offsets row0 and row1 (in texels, from each lane's level): t00, t10 from row0, t01, t11
+// from row1. One 64-bit element brings both texels.
+[[gnu::always_inline]] TEXEL_AVX512 inline void gatherTexelPairs(__m512i baseLow, __m512i baseHigh, __m512i row0,
+                                                                 __m512i row1, __m512i& t00, __m512i& t10,
+                                                                 __m512i& t01, __m512i& t11) {
+  const __m512i r0Low = _mm512_i64gather_epi64(addresses(baseLow, _mm512_castsi512_si256(row0)), nullptr, 1);
+  const __m512i r0High = _mm512_i64gather_epi64(addresses(baseHigh, _mm512_extracti64x4_epi64(row0, 1)), nullptr, 1);
+  const __m512i r1Low = _mm512_i64gather_epi64(addresses(baseLow, _mm512_castsi512_si256(row1)), nullptr, 1);
+  const __m512i r1High = _mm512_i64gather_epi64(addresses(baseHigh, _mm512_extracti64x4_epi64(row1, 1)), nullptr, 1);
+  // Even dwords are the left texels, odd the right.
+  const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+  const __m512i odds = _mm512_add_epi32(evens, _mm512_set1_epi32(1));
+  t00 = _mm512_permutex2var_epi32(r0Low, evens, r0High);
+  t10 = _mm512_permutex2var_epi32(r0Low, odds, r0High);
+  t01 = _mm512_permutex2var_epi32(r1Low, evens, r1High);
+  t11 = _mm512_permutex2var_epi32(r1Low, odds, r1High);
+}
+
+// The sixteen footprints' texels t00, t10, t01, t11 and fractions a, b filtered (eq. 8.11, in
+// Q15) and blended (eq. 8.13) into out. Each 128-bit quarter of a texel register is one level;
+// "low" holds footprints 0 and 1 of the level, "high" footprints 2 and 3, each fraction spread
+// over its texel's four channels. upperLow / upperHigh: the upper level's weight of each float
+// of q15Blend's results for the low and high footprints (lanes 0, 1, 4, 5 and 2, 3, 6, 7).
+[[gnu::always_inline]] TEXEL_AVX512 inline void filterAndStore(__m512i t00, __m512i t10, __m512i t01, __m512i t11,
+                                                               __m512 a, __m512 b, __m512 upperLow,
+                                                               __m512 upperHigh, unsigned lanes, vec4 out[8]) {
+  const __m512i spreadLow = _mm512_broadcast_i32x4(_mm_setr_epi8(0, 1, 0, 1, 0, 1, 0, 1, 4, 5, 4, 5, 4, 5, 4, 5));
+  const __m512i spreadHigh =
+      _mm512_broadcast_i32x4(_mm_setr_epi8(8, 9, 8, 9, 8, 9, 8, 9, 12, 13, 12, 13, 12, 13, 12, 13));
+  const __m512 scale = _mm512_set1_ps(32768.0f);
+  const __m512i wa = _mm512_cvttps_epi32(_mm512_mul_ps(a, scale)), wb = _mm512_cvttps_epi32(_mm512_mul_ps(b, scale));
+  const __m512i faLow = _mm512_shuffle_epi8(wa, spreadLow), faHigh = _mm512_shuffle_epi8(wa, spreadHigh);
+  const __m512i sumLow = lerpQ15(lerpQ15(q15Low(t00), q15Low(t10), faLow), lerpQ15(q15Low(t01), q15Low(t11), faLow),
+                                 _mm512_shuffle_epi8(wb, spreadLow));
+  const __m512i sumHigh =
+      lerpQ15(lerpQ15(q15High(t00), q15High(t10), faHigh), lerpQ15(q15High(t01), q15High(t11), faHigh),
+              _mm512_shuffle_epi8(wb, spreadHigh));
+  const __m512 one = _mm512_set1_ps(1.0f);
+  const __m512 low = q15Blend(sumLow, _mm512_sub_ps(one, upperLow), upperLow);
+  const __m512 high = q15Blend(sumHigh, _mm512_sub_ps(one, upperHigh), upperHigh);
+  if ((lanes & 0xffu) == 0xffu) {
+    _mm256_storeu_ps(&out[0].x, _mm512_castps512_ps256(low));
+    _mm256_storeu_ps(&out[4].x, _mm512_extractf32x8_ps(low, 1));
+    _mm256_storeu_ps(&out[2].x, _mm512_castps512_ps256(high));
+    _mm256_storeu_ps(&out[6].x, _mm512_extractf32x8_ps(high, 1));
+  } else {
+    static constexpr int kLowLanes[4] = {0, 1, 4, 5}, kHighLanes[4] = {2, 3, 6, 7};
+    storeQuarters(low, kLowLanes, lanes, out);
+    storeQuarters(high, kHighLanes, lanes, out);
+  }
+}
+
+// Each level's texels' address, in the lanes of the gathers' halves: lanes 0-7 read levels 0
+// and 1, lanes 8-15 levels 2 and 3.
+[[gnu::always_inline]] TEXEL_AVX512 inline void levelBases(const uint32_t* const texels[4], __m512i& low,
+                                                           __m512i& high) {
+  long long p[4];
+  for (int m = 0; m < 4; ++m) p[m] = static_cast<long long>(reinterpret_cast<uintptr_t>(texels[m]));
+  low = _mm512_setr_epi64(p[0], p[0], p[0], p[0], p[1], p[1], p[1], p[1]);
+  high = _mm512_setr_epi64(p[2], p[2], p[2], p[2], p[3], p[3], p[3], p[3]);
+}
+
+// The lanes that run, as a mask of the sixteen: quad 0's lanes (bits 0-3 of lanes) on levels
+// 0 and 1, quad 1's (bits 4-7) on levels 2 and 3.
+inline unsigned runningLanes(unsigned lanes) {
+  const unsigned quad0 = lanes & 0xfu, quad1 = (lanes >> 4) & 0xfu;
+  return quad0 | quad0 << 4 | quad1 << 8 | quad1 << 12;
+}
+
+// floorToInt and fracOf on every lane: the floor i0 (truncated, then stepped down where that
+// went up) and x - i0 where it lies in [0, 1), else 0.
+[[gnu::always_inline]] TEXEL_AVX512 inline void floorAndFraction(__m512 x, __m512i& i0, __m512& a) {
+  const __m512i tx = _mm512_cvttps_epi32(x);
+  i0 = _mm512_mask_sub_epi32(tx, _mm512_cmp_ps_mask(x, _mm512_cvtepi32_ps(tx), _CMP_LT_OQ), tx, _mm512_set1_epi32(1));
+  a = _mm512_sub_ps(x, _mm512_cvtepi32_ps(i0));
+  a = _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(a, _mm512_setzero_ps(), _CMP_GE_OQ) &
+                              _mm512_cmp_ps_mask(a, _mm512_set1_ps(1.0f), _CMP_LT_OQ),
+                          a);
+}
+
+// floorToInt's range, |x| < 2^30 (false for NaN), of x and y on every lane in `running`.
+[[gnu::always_inline]] TEXEL_AVX512 inline bool inRange(__m512 x, __m512 y, unsigned running) {
+  const __m512 range = _mm512_set1_ps(1073741824.0f);
+  const unsigned inside = _mm512_cmp_ps_mask(_mm512_abs_ps(x), range, _CMP_LT_OQ) &
+                          _mm512_cmp_ps_mask(_mm512_abs_ps(y), range, _CMP_LT_OQ);
+  return (inside & running) == running;
+}
+
 }  // namespace
 
 TEXEL_AVX512 bool trilinearQuadPairAvx512(const LevelRgba8 levels[4], const float weight[2], const vec2 c[8],
@@ -90,90 +179,82 @@ TEXEL_AVX512 bool trilinearQuadPairAvx512(const LevelRgba8 levels[4], const floa
   const __m512 half = _mm512_set1_ps(0.5f);
   const __m512 x = _mm512_sub_ps(_mm512_mul_ps(cx, _mm512_cvtepi32_ps(width)), half);
   const __m512 y = _mm512_sub_ps(_mm512_mul_ps(cy, _mm512_cvtepi32_ps(height)), half);
-  // floorToInt's range, |x| < 2^30 (false for NaN), on every lane that runs, on each level.
-  const __m512 range = _mm512_set1_ps(1073741824.0f);
-  const __mmask16 inside = _mm512_cmp_ps_mask(_mm512_abs_ps(x), range, _CMP_LT_OQ) &
-                           _mm512_cmp_ps_mask(_mm512_abs_ps(y), range, _CMP_LT_OQ);
-  const unsigned quad0 = lanes & 0xfu, quad1 = (lanes >> 4) & 0xfu;
-  const unsigned running = quad0 | quad0 << 4 | quad1 << 8 | quad1 << 12;
-  if ((unsigned(inside) & running) != running) return false;
-  // floor: truncate, then step down where that went up (a lane that does not run may hold any
-  // index; the masks below make it a texel).
-  const __m512i ones = _mm512_set1_epi32(1);
-  const __m512i tx = _mm512_cvttps_epi32(x), ty = _mm512_cvttps_epi32(y);
-  const __m512i i0 = _mm512_mask_sub_epi32(tx, _mm512_cmp_ps_mask(x, _mm512_cvtepi32_ps(tx), _CMP_LT_OQ), tx, ones);
-  const __m512i j0 = _mm512_mask_sub_epi32(ty, _mm512_cmp_ps_mask(y, _mm512_cvtepi32_ps(ty), _CMP_LT_OQ), ty, ones);
-  // fracOf: x - floor(x) where it lies in [0, 1), else 0.
-  const __m512 one = _mm512_set1_ps(1.0f), zero = _mm512_setzero_ps();
-  __m512 a = _mm512_sub_ps(x, _mm512_cvtepi32_ps(i0)), b = _mm512_sub_ps(y, _mm512_cvtepi32_ps(j0));
-  a = _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(a, zero, _CMP_GE_OQ) & _mm512_cmp_ps_mask(a, one, _CMP_LT_OQ), a);
-  b = _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(b, zero, _CMP_GE_OQ) & _mm512_cmp_ps_mask(b, one, _CMP_LT_OQ), b);
+  if (!inRange(x, y, runningLanes(lanes))) return false;
+  // (A lane that does not run may hold any index: the wrap's masks make it a texel.)
+  __m512i i0, j0;
+  __m512 a, b;
+  floorAndFraction(x, i0, a);
+  floorAndFraction(y, j0, b);
   // GL_REPEAT on sides that are powers of two: a mask (table 8.20); rows by a shift.
+  const __m512i ones = _mm512_set1_epi32(1);
   const __m512i lastX = _mm512_sub_epi32(width, ones), lastY = _mm512_sub_epi32(height, ones);
   const __m512i ia = _mm512_and_si512(i0, lastX), ib = _mm512_and_si512(_mm512_add_epi32(i0, ones), lastX);
   const __m512i ja = _mm512_and_si512(j0, lastY), jb = _mm512_and_si512(_mm512_add_epi32(j0, ones), lastY);
   const __m512i shift = perLevel(__builtin_ctz(unsigned(levels[0].width)), __builtin_ctz(unsigned(levels[1].width)),
                                  __builtin_ctz(unsigned(levels[2].width)), __builtin_ctz(unsigned(levels[3].width)));
   const __m512i ra = _mm512_sllv_epi32(ja, shift), rb = _mm512_sllv_epi32(jb, shift);
-  // Lanes 0-7 read levels 0 and 1, lanes 8-15 levels 2 and 3.
-  const auto address = [](const uint32_t* p) { return static_cast<long long>(reinterpret_cast<uintptr_t>(p)); };
-  const long long p0 = address(levels[0].texels), p1 = address(levels[1].texels);
-  const long long p2 = address(levels[2].texels), p3 = address(levels[3].texels);
-  const __m512i baseLow = _mm512_setr_epi64(p0, p0, p0, p0, p1, p1, p1, p1);
-  const __m512i baseHigh = _mm512_setr_epi64(p2, p2, p2, p2, p3, p3, p3, p3);
+  const uint32_t* const texels[4] = {levels[0].texels, levels[1].texels, levels[2].texels, levels[3].texels};
+  __m512i baseLow, baseHigh;
+  levelBases(texels, baseLow, baseHigh);
   __m512i t00, t10, t01, t11;
-  if (_mm512_cmpeq_epi32_mask(ib, _mm512_add_epi32(ia, ones)) == 0xffff) {
-    // Every lane's (i0, j) and (i0 + 1, j) are neighbours: one 64-bit element brings both.
-    const __m512i row0 = _mm512_add_epi32(ra, ia), row1 = _mm512_add_epi32(rb, ia);
-    const __m512i r0Low = _mm512_i64gather_epi64(addresses(baseLow, _mm512_castsi512_si256(row0)), nullptr, 1);
-    const __m512i r0High = _mm512_i64gather_epi64(addresses(baseHigh, _mm512_extracti64x4_epi64(row0, 1)), nullptr, 1);
-    const __m512i r1Low = _mm512_i64gather_epi64(addresses(baseLow, _mm512_castsi512_si256(row1)), nullptr, 1);
-    const __m512i r1High = _mm512_i64gather_epi64(addresses(baseHigh, _mm512_extracti64x4_epi64(row1, 1)), nullptr, 1);
-    // Even dwords are the left texels, odd the right.
-    const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
-    const __m512i odds = _mm512_add_epi32(evens, ones);
-    t00 = _mm512_permutex2var_epi32(r0Low, evens, r0High);
-    t10 = _mm512_permutex2var_epi32(r0Low, odds, r0High);
-    t01 = _mm512_permutex2var_epi32(r1Low, evens, r1High);
-    t11 = _mm512_permutex2var_epi32(r1Low, odds, r1High);
+  if (_mm512_cmpeq_epi32_mask(ib, _mm512_add_epi32(ia, ones)) == 0xffff) {  // no lane wraps between its texels
+    gatherTexelPairs(baseLow, baseHigh, _mm512_add_epi32(ra, ia), _mm512_add_epi32(rb, ia), t00, t10, t01, t11);
   } else {
     t00 = gatherTexels(baseLow, baseHigh, _mm512_add_epi32(ra, ia));
     t10 = gatherTexels(baseLow, baseHigh, _mm512_add_epi32(ra, ib));
     t01 = gatherTexels(baseLow, baseHigh, _mm512_add_epi32(rb, ia));
     t11 = gatherTexels(baseLow, baseHigh, _mm512_add_epi32(rb, ib));
   }
-  // The filter (eq. 8.11) in Q15: each 128-bit quarter is one level; "low" holds footprints 0
-  // and 1 of the level, "high" footprints 2 and 3, each fraction spread over its texel's
-  // four channels.
-  const __m512i spreadLow = _mm512_broadcast_i32x4(_mm_setr_epi8(0, 1, 0, 1, 0, 1, 0, 1, 4, 5, 4, 5, 4, 5, 4, 5));
-  const __m512i spreadHigh =
-      _mm512_broadcast_i32x4(_mm_setr_epi8(8, 9, 8, 9, 8, 9, 8, 9, 12, 13, 12, 13, 12, 13, 12, 13));
-  const __m512 scale = _mm512_set1_ps(32768.0f);
-  const __m512i wa = _mm512_cvttps_epi32(_mm512_mul_ps(a, scale)), wb = _mm512_cvttps_epi32(_mm512_mul_ps(b, scale));
-  const __m512i faLow = _mm512_shuffle_epi8(wa, spreadLow), faHigh = _mm512_shuffle_epi8(wa, spreadHigh);
-  const __m512i sumLow = lerpQ15(lerpQ15(q15Low(t00), q15Low(t10), faLow), lerpQ15(q15Low(t01), q15Low(t11), faLow),
-                                 _mm512_shuffle_epi8(wb, spreadLow));
-  const __m512i sumHigh =
-      lerpQ15(lerpQ15(q15High(t00), q15High(t10), faHigh), lerpQ15(q15High(t01), q15High(t11), faHigh),
-              _mm512_shuffle_epi8(wb, spreadHigh));
-  // Eq. 8.13's weights, quad 0's in the first half, quad 1's in the second.
-  const float w0 = weight[0], w1 = weight[1];
-  const __m512 weightLower = _mm512_setr_ps(1.0f - w0, 1.0f - w0, 1.0f - w0, 1.0f - w0, 1.0f - w0, 1.0f - w0,
-                                            1.0f - w0, 1.0f - w0, 1.0f - w1, 1.0f - w1, 1.0f - w1, 1.0f - w1,
-                                            1.0f - w1, 1.0f - w1, 1.0f - w1, 1.0f - w1);
-  const __m512 weightUpper =
-      _mm512_setr_ps(w0, w0, w0, w0, w0, w0, w0, w0, w1, w1, w1, w1, w1, w1, w1, w1);
-  const __m512 low = q15Blend(sumLow, weightLower, weightUpper), high = q15Blend(sumHigh, weightLower, weightUpper);
-  if ((lanes & 0xffu) == 0xffu) {
-    _mm256_storeu_ps(&out[0].x, _mm512_castps512_ps256(low));
-    _mm256_storeu_ps(&out[4].x, _mm512_extractf32x8_ps(low, 1));
-    _mm256_storeu_ps(&out[2].x, _mm512_castps512_ps256(high));
-    _mm256_storeu_ps(&out[6].x, _mm512_extractf32x8_ps(high, 1));
-  } else {
-    static constexpr int kLowLanes[4] = {0, 1, 4, 5}, kHighLanes[4] = {2, 3, 6, 7};
-    storeQuarters(low, kLowLanes, lanes, out);
-    storeQuarters(high, kHighLanes, lanes, out);
-  }
+  // Eq. 8.13's weights: quad 0's in the first half of q15Blend's results, quad 1's in the second.
+  const __m512 upper = _mm512_setr_ps(weight[0], weight[0], weight[0], weight[0], weight[0], weight[0], weight[0],
+                                      weight[0], weight[1], weight[1], weight[1], weight[1], weight[1], weight[1],
+                                      weight[1], weight[1]);
+  filterAndStore(t00, t10, t01, t11, a, b, upper, upper, lanes, out);
+  return true;
+}
+
+TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], const int face[8], const float s[8],
+                                              const float t[8], const float weight[8], unsigned lanes, vec4 out[8]) {
+  // Each lane's face coordinate: lanes 4 m + k take quad (m / 2)'s lane k.
+  const __m512i laneIndex = _mm512_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3, 4, 5, 6, 7, 4, 5, 6, 7);
+  const __m512 s16 = _mm512_permutexvar_ps(laneIndex, _mm512_castps256_ps512(_mm256_loadu_ps(s)));
+  const __m512 t16 = _mm512_permutexvar_ps(laneIndex, _mm512_castps256_ps512(_mm256_loadu_ps(t)));
+  const __m512i n = perLevel(levels[0].size, levels[1].size, levels[2].size, levels[3].size);
+  const __m512 half = _mm512_set1_ps(0.5f);
+  const __m512 x = _mm512_sub_ps(_mm512_mul_ps(s16, _mm512_cvtepi32_ps(n)), half);
+  const __m512 y = _mm512_sub_ps(_mm512_mul_ps(t16, _mm512_cvtepi32_ps(n)), half);
+  const unsigned running = runningLanes(lanes);
+  if (!inRange(x, y, running)) return false;
+  __m512i i0, j0;
+  __m512 a, b;
+  floorAndFraction(x, i0, a);
+  floorAndFraction(y, j0, b);
+  // Inside the face on each level: 0 <= i0, j0 and i0 + 1, j0 + 1 < n.
+  const __m512i ones = _mm512_set1_epi32(1), last = _mm512_sub_epi32(n, ones), origin = _mm512_setzero_si512();
+  const unsigned outside = _mm512_cmpgt_epi32_mask(origin, i0) | _mm512_cmpgt_epi32_mask(origin, j0) |
+                           _mm512_cmpgt_epi32_mask(_mm512_add_epi32(i0, ones), last) |
+                           _mm512_cmpgt_epi32_mask(_mm512_add_epi32(j0, ones), last);
+  if (outside & running) return false;
+  // Texel (i, j) of a face is texel (face n + j) n + i of the level; inside the face, (i0, j)
+  // and (i0 + 1, j) are neighbours in memory. Lanes that do not run read texels 0 and 1.
+  const __m512i faces = _mm512_permutexvar_epi32(laneIndex, _mm512_castsi256_si512(_mm256_loadu_si256(
+                                                                reinterpret_cast<const __m256i*>(face))));
+  const __m512i row = _mm512_add_epi32(_mm512_mullo_epi32(faces, n), j0);
+  const __m512i index00 = _mm512_maskz_mov_epi32(__mmask16(running), _mm512_add_epi32(_mm512_mullo_epi32(row, n), i0));
+  const __m512i index01 = _mm512_maskz_mov_epi32(__mmask16(running), _mm512_add_epi32(index00, n));
+  const uint32_t* const texels[4] = {levels[0].texels, levels[1].texels, levels[2].texels, levels[3].texels};
+  __m512i baseLow, baseHigh;
+  levelBases(texels, baseLow, baseHigh);
+  __m512i t00, t10, t01, t11;
+  gatherTexelPairs(baseLow, baseHigh, index00, index01, t00, t10, t01, t11);
+  // Eq. 8.13's weights, each lane's own: q15Blend's low results are lanes 0, 1, 4, 5, its high
+  // ones lanes 2, 3, 6, 7, each over its four channels.
+  const __m512 w = _mm512_castps256_ps512(_mm256_loadu_ps(weight));
+  const __m512 upperLow =
+      _mm512_permutexvar_ps(_mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 4, 4, 4, 4, 5, 5, 5, 5), w);
+  const __m512 upperHigh =
+      _mm512_permutexvar_ps(_mm512_setr_epi32(2, 2, 2, 2, 3, 3, 3, 3, 6, 6, 6, 6, 7, 7, 7, 7), w);
+  filterAndStore(t00, t10, t01, t11, a, b, upperLow, upperHigh, lanes, out);
   return true;
 }
 
@@ -182,6 +263,10 @@ TEXEL_AVX512 bool trilinearQuadPairAvx512(const LevelRgba8 levels[4], const floa
 #else
 
 bool trilinearQuadPairAvx512(const LevelRgba8*, const float*, const vec2*, unsigned, vec4*) { return false; }
+bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8*, const int*, const float*, const float*, const float*, unsigned,
+                                 vec4*) {
+  return false;
+}
 
 #endif
 

@@ -867,15 +867,10 @@ bool sameTrilinearLevels(const TextureCube& tex, const SamplerState& s, const Cu
 // at a time, and what the lanes share (completeness, the decoder, the sampler) is settled once.
 // Inside a face, GL_TEXTURE_CUBE_MAP_SEAMLESS changes nothing; at its edges filterCubeLevel
 // follows it.
-void sampleQuadCube(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, unsigned lanes,
-                    vec4 out[4]) {
-  const vec3 dx = r[1] - r[0], dy = r[0] - r[2];
-  if (tex.isFloat() || tex.isSrgb() || !complete(tex, s)) {
-    for (int k = 0; k < 4; ++k)
-      if (lanes & (1u << k)) out[k] = textureGrad(tex, s, r[k], dx, dy, bias);
-    return;
-  }
-  const CubeQuadFaces faces = cubeQuadFaces(tex, r, dx, dy);
+// sampleQuadCube once the lanes' faces are known: the common case's lanes in one kernel,
+// else lane by lane.
+void sampleQuadCubeFaces(const TextureCube& tex, const SamplerState& s, const CubeQuadFaces& faces, float bias,
+                         unsigned lanes, vec4 out[4]) {
   int level = 0;
   float weight[4];
   if (sameTrilinearLevels(tex, s, faces, bias, lanes, level, weight)) {
@@ -885,6 +880,66 @@ void sampleQuadCube(const TextureCube& tex, const SamplerState& s, const vec3 r[
       return;
   }
   sampleQuadCubeLaneByLane(tex, s, faces, bias, lanes, out);
+}
+
+// Whether a cube map's quads go to the kernels: RGBA8 and complete. Otherwise each lane is
+// textureGrad's.
+bool cubeByKernels(const TextureCube& tex, const SamplerState& s) {
+  return !tex.isFloat() && !tex.isSrgb() && complete(tex, s);
+}
+
+// The lanes of a quad on an RGBA8 cube map, each exactly textureGrad(tex, s, r[k], r[1] - r[0],
+// r[0] - r[2], bias): every lane keeps its own lambda (the quotient rule at its direction) and
+// face, but the footprints that lie inside their face — nearly all of them — are filtered four
+// at a time, and what the lanes share (completeness, the decoder, the sampler) is settled once.
+// Inside a face, GL_TEXTURE_CUBE_MAP_SEAMLESS changes nothing; at its edges filterCubeLevel
+// follows it.
+void sampleQuadCube(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, unsigned lanes,
+                    vec4 out[4]) {
+  const vec3 dx = r[1] - r[0], dy = r[0] - r[2];
+  if (!cubeByKernels(tex, s)) {
+    for (int k = 0; k < 4; ++k)
+      if (lanes & (1u << k)) out[k] = textureGrad(tex, s, r[k], dx, dy, bias);
+    return;
+  }
+  sampleQuadCubeFaces(tex, s, cubeQuadFaces(tex, r, dx, dy), bias, lanes, out);
+}
+
+// Two quads (lanes 0-3 and 4-7): where both are the common case, each quad's lanes blending
+// one pair of levels, all sixteen footprints in one kernel (filter::trilinearQuadPairCube);
+// otherwise each quad as sampleQuadCube.
+void sampleQuadPairCube(const TextureCube& tex, const SamplerState& s, const vec3 r[8], float bias, unsigned lanes,
+                        vec4 out[8]) {
+  if (!cubeByKernels(tex, s)) {
+    sampleQuadCube(tex, s, r, bias, lanes & 0xfu, out);
+    sampleQuadCube(tex, s, r + 4, bias, (lanes >> 4) & 0xfu, out + 4);
+    return;
+  }
+  const CubeQuadFaces faces[2] = {cubeQuadFaces(tex, r, r[1] - r[0], r[0] - r[2]),
+                                  cubeQuadFaces(tex, r + 4, r[5] - r[4], r[4] - r[6])};
+  const unsigned quadLanes[2] = {lanes & 0xfu, (lanes >> 4) & 0xfu};
+  int level[2];
+  float weight[8];
+  if (sameTrilinearLevels(tex, s, faces[0], bias, quadLanes[0], level[0], weight) &&
+      sameTrilinearLevels(tex, s, faces[1], bias, quadLanes[1], level[1], weight + 4)) {
+    const TextureLevel* l[4] = {&tex.levelInUse(level[0]), &tex.levelInUse(level[0] + 1), &tex.levelInUse(level[1]),
+                                &tex.levelInUse(level[1] + 1)};
+    const filter::CubeLevelRgba8 levels[4] = {{l[0]->texels.data(), l[0]->width},
+                                              {l[1]->texels.data(), l[1]->width},
+                                              {l[2]->texels.data(), l[2]->width},
+                                              {l[3]->texels.data(), l[3]->width}};
+    int face[8];
+    float fs[8], ft[8];
+    for (int q = 0; q < 2; ++q)
+      for (int k = 0; k < 4; ++k) {
+        face[4 * q + k] = faces[q].face[k];
+        fs[4 * q + k] = faces[q].s[k];
+        ft[4 * q + k] = faces[q].t[k];
+      }
+    if (filter::trilinearQuadPairCube(levels, face, fs, ft, weight, lanes, out)) return;
+  }
+  for (int q = 0; q < 2; ++q)
+    if (quadLanes[q]) sampleQuadCubeFaces(tex, s, faces[q], bias, quadLanes[q], out + 4 * q);
 }
 
 template <class T>
@@ -935,6 +990,10 @@ void textureQuadPair(const Texture2D& tex, const SamplerState& s, const vec2 c[8
 void textureQuad(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, vec4 out[4],
                  unsigned lanes) {
   sampleQuadCube(tex, s, r, bias, lanes & 0xfu, out);
+}
+void textureQuadPair(const TextureCube& tex, const SamplerState& s, const vec3 r[8], float bias, vec4 out[8],
+                     unsigned lanes) {
+  sampleQuadPairCube(tex, s, r, bias, lanes & 0xffu, out);
 }
 vec4 textureGrad(const Texture3D& tex, const SamplerState& s, vec3 c, vec3 dx, vec3 dy, float bias) {
   if (!complete(tex, s)) return kIncomplete;

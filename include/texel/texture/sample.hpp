@@ -81,6 +81,8 @@ void textureQuad(const Texture2D& tex, const SamplerState& s, const vec2 c[4], f
 // out[4 q + k] == textureQuad(tex, s, c + 4 q, bias, ...)'s out[k] bit for bit.
 void textureQuadPair(const Texture2D& tex, const SamplerState& s, const vec2 c[8], float bias, vec4 out[8],
                      unsigned lanes = 0xffu);
+void textureQuadPair(const TextureCube& tex, const SamplerState& s, const vec3 r[8], float bias, vec4 out[8],
+                     unsigned lanes = 0xffu);
 // The same on a cube map: out[k] == textureGrad(tex, s, r[k], r[1] - r[0], r[0] - r[2], bias)
 // bit for bit (each lane its own lambda, from its own direction).
 void textureQuad(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, vec4 out[4],
@@ -186,14 +188,15 @@ void texture(const Tex& tex, const SamplerState& s, const QuadFragment<V>& q, C 
 }
 // texture() in a shader's pair form (QuadPair, fragment.hpp): out[4 q + k] for each running
 // lane k of quad q, exactly what the quad form's texture() gives it. A 2D texture's two quads
-// are looked up together (textureQuadPair); other targets quad by quad.
+// or a cube map's are looked up together (textureQuadPair); other targets quad by quad.
 template <class Tex, class V, class Fn>
   requires std::is_invocable_v<Fn, const V&>
 void texture(const Tex& tex, const SamplerState& s, const QuadPair<V>& p, Fn&& coord, vec4 out[8],
              float bias = 0.0f) {
   using C = std::decay_t<std::invoke_result_t<Fn, const V&>>;
-  if constexpr (std::is_same_v<Tex, Texture2D> && std::is_same_v<C, vec2>) {
-    vec2 c[8];
+  if constexpr ((std::is_same_v<Tex, Texture2D> && std::is_same_v<C, vec2>) ||
+                (std::is_same_v<Tex, TextureCube> && std::is_same_v<C, vec3>)) {
+    C c[8];
     for (int l = 0; l < 8; ++l) c[l] = coord(p.in(l));
     textureQuadPair(tex, s, c, bias, out, p.lanes());
   } else {
