@@ -121,18 +121,28 @@ SamplerState makeSampler(int filter) {
   return s;
 }
 
-// 1024 quads' lookups a pass, each as a fragment shader's texture() makes them (textureQuad):
-// quad q's four lanes at at(q) + {0, dx, -dy, dx - dy}. Counts lookups.
+// 1024 quads' lookups a pass, each as a fragment shader's texture() makes them (textureQuad),
+// or, with `pairs`, two quads at a time as a pair form's texture() makes them
+// (textureQuadPair): quad q's four lanes at at(q) + {0, dx, -dy, dx - dy}. Counts lookups.
 template <class Tex, class C, class At>
-void lookUpQuads(benchmark::State& state, const Tex& tex, const SamplerState& s, C dx, C dy, At&& at) {
+void lookUpQuads(benchmark::State& state, const Tex& tex, const SamplerState& s, C dx, C dy, At&& at,
+                 bool pairs = false) {
   for (auto _ : state) {
     vec4 sum(0);
-    for (int q = 0; q < 1024; ++q) {
-      const C p = at(q);
-      const C c[4] = {p, p + dx, p - dy, p + dx - dy};
-      vec4 out[4];
-      textureQuad(tex, s, c, 0.0f, out);
-      sum += out[0] + out[1] + out[2] + out[3];
+    for (int q = 0; q < 1024; q += 2) {
+      C c[8];
+      for (int k = 0; k < 2; ++k) {
+        const C p = at(q + k);
+        c[4 * k] = p, c[4 * k + 1] = p + dx, c[4 * k + 2] = p - dy, c[4 * k + 3] = p + dx - dy;
+      }
+      vec4 out[8];
+      if (pairs) {
+        textureQuadPair(tex, s, c, 0.0f, out);
+      } else {
+        textureQuad(tex, s, c, 0.0f, out);
+        textureQuad(tex, s, c + 4, 0.0f, out + 4);
+      }
+      for (const vec4& o : out) sum += o;
     }
     benchmark::DoNotOptimize(sum);
   }
@@ -167,6 +177,18 @@ void BM_Sample2DWrap(benchmark::State& state) {
   state.SetLabel(std::string(names[state.range(0)]) + " " + std::to_string(size) + "^2 " + simd::name(simd::active()));
 }
 BENCHMARK(BM_Sample2DWrap)->ArgsProduct({{0, 1, 2, 3}, {0, 1}});
+
+// Trilinear RGBA8 quads of BM_Sample2D's plane one at a time (arg 0) and two at a time (arg 1,
+// textureQuadPair: both quads' sixteen footprints in one AVX-512 kernel).
+void BM_Sample2DPair(benchmark::State& state) {
+  const Texture2D tex = makeTexture(InternalFormat::RGBA8);
+  const SamplerState s = makeSampler(2);
+  lookUpQuads(
+      state, tex, s, vec2(0.011f, 0.004f), vec2(-0.002f, 0.017f),
+      [](int q) { return vec2(float(q) * 0.0137f, float(q) * 0.0071f); }, state.range(0) != 0);
+  state.SetLabel(std::string(state.range(0) ? "pairs " : "quads ") + simd::name(simd::active()));
+}
+BENCHMARK(BM_Sample2DPair)->Arg(0)->Arg(1);
 
 // One lane at a time (textureGrad), the reference the quad path must equal.
 void BM_Sample2DPerLane(benchmark::State& state) {
@@ -216,6 +238,26 @@ void BM_SampleCubeQuad(benchmark::State& state) {
   state.SetLabel(std::string(s.cubeMapSeamless ? "seamless " : "per face ") + simd::name(simd::active()));
 }
 BENCHMARK(BM_SampleCubeQuad)->Arg(0)->Arg(1);
+
+// BM_SampleCubeQuad's seamless quads one at a time (arg 0) and two at a time (arg 1,
+// textureQuadPair: both quads' sixteen footprints in one AVX-512 kernel).
+void BM_SampleCubePair(benchmark::State& state) {
+  std::vector<vec4> rgba(6 * 128 * 128, vec4(0.5f, 0.25f, 0.75f, 1.0f));
+  TextureCube cube;
+  cube.setLevel(0, 128, rgba);
+  cube.generateMipmaps();
+  SamplerState s;
+  s.cubeMapSeamless = true;
+  lookUpQuads(
+      state, cube, s, vec3(0.006f, 0, 0), vec3(0, 0.006f, 0),
+      [](int q) {
+        const float a = float(q) * 0.0061f;
+        return vec3(std::cos(a), 0.3f, std::sin(a));
+      },
+      state.range(0) != 0);
+  state.SetLabel(std::string(state.range(0) ? "pairs " : "quads ") + simd::name(simd::active()));
+}
+BENCHMARK(BM_SampleCubePair)->Arg(0)->Arg(1);
 
 }  // namespace
 }  // namespace texel
