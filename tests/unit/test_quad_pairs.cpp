@@ -1,0 +1,562 @@
+// The pair form: two 2x2 quads (a 4x2 stamp) shaded in one call (QuadPair in
+// texel/pipeline/fragment.hpp), whose 2D lookups run as one (textureQuadPair in
+// texel/texture/sample.hpp; the AVX-512 kernel of src/texture/filter_rgba8_pair.cpp). Its
+// contract is identity with the quad form: textureQuadPair's out[4q + k] is textureQuad's
+// out[k] for quad q, and a shader's fragmentQuadPair gives each lane what fragmentQuad gives
+// it. So bit-exactness is the standard here, not a tolerance: every float is compared by its
+// bits (memcmp), every picture's colour and depth bit for bit.
+//   - the sampler: textureQuadPair against two textureQuad calls on every SIMD level (the
+//     kernel exists on AVX-512 only; the other levels take the fallback, and all agree), over
+//     every kind of footprint, texture, wrap mode, filter and lane mask;
+//   - the rasterizer: a shader with a pair form against its quad form and its per-lane form,
+//     forward and with hidden surfaces removed (where quads of different triangles pair up);
+//   - discard in a pair form.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "test_pictures.hpp"
+#include "texel/pipeline/draw.hpp"
+#include "texel/pipeline/simd.hpp"
+#include "texel/scene/camera.hpp"
+#include "texel/texture/sample.hpp"
+
+namespace texel {
+namespace {
+
+using test::differing;
+using test::Picture;
+using test::pictureOf;
+
+struct LevelGuard {  // restores the SIMD level the test started with
+  simd::Level saved = simd::active();
+  ~LevelGuard() { simd::setLevel(saved); }
+};
+std::vector<simd::Level> simdLevels() {
+  std::vector<simd::Level> all;
+  for (simd::Level l : {simd::Level::Scalar, simd::Level::AVX2, simd::Level::AVX512})
+    if (int(l) <= int(simd::supported())) all.push_back(l);
+  return all;
+}
+
+// A mipmapped texture of random texels (each channel of each texel its own) in `format`.
+Texture2D noiseTexture(int w, int h, unsigned seed, InternalFormat format = InternalFormat::RGBA8) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> value(0.0f, 1.0f);
+  std::vector<vec4> rgba(size_t(w) * size_t(h));
+  for (vec4& v : rgba) v = vec4(value(rng), value(rng), value(rng), value(rng));
+  Texture2D tex(format);
+  tex.setLevel(0, w, h, rgba);
+  tex.generateMipmaps();
+  return tex;
+}
+
+bool sameBits(const vec4& a, const vec4& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+const vec4 kSentinel(std::bit_cast<float>(0x7fa5a5a5u));  // a NaN with a payload: what no lookup writes
+
+// --- 1. the sampler ----------------------------------------------------------------------
+// Random pairs of quads on a texture: the footprints' sizes, the coordinates and the lanes.
+struct PairMaker {
+  std::mt19937 rng;
+  float uniform(float a, float b) { return std::uniform_real_distribution<float>(a, b)(rng); }
+  int integer(int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); }
+  template <class T, size_t N>
+  T pick(const T (&list)[N]) { return list[size_t(integer(0, int(N) - 1))]; }
+
+  // Lane 0 at o, dFdx = c1 - c0 = dx, dFdy = c0 - c2 = dy (fragment.hpp's order).
+  static void quadOf(vec2 o, vec2 dx, vec2 dy, vec2 c[4]) {
+    c[0] = o, c[1] = o + dx, c[2] = o - dy, c[3] = o + dx - dy;
+  }
+  // A quad on the base level (w x h texels) of a texture with `levels` levels past it.
+  void quad(int w, int h, int levels, vec2 c[4]) {
+    const vec2 texel(1.0f / float(w), 1.0f / float(h));
+    vec2 o(uniform(-2.0f, 3.0f), uniform(-2.0f, 3.0f));
+    float log2Size = 0.0f;  // of the footprint, in base-level texels
+    int seamLevel = -1;
+    switch (integer(0, 5)) {
+      case 0: log2Size = uniform(-4.0f, -0.05f); break;                           // magnified
+      case 1: log2Size = uniform(0.05f, float(levels) - 0.05f); break;            // between two levels
+      case 2: log2Size = uniform(float(levels) + 0.05f, float(levels) + 6); break;  // beyond the last level
+      case 3: {  // lambda an integer (f == 0): 2^k texels exactly, on a grid where c1 - c0 is exact
+        const float size = std::ldexp(1.0f, integer(0, levels));
+        o = vec2(float(integer(-4096, 4096)), float(integer(-4096, 4096))) / 1024.0f;
+        return quadOf(o, vec2(size, 0) * texel, vec2(0, size * pick({1.0f, 0.5f})) * texel, c);
+      }
+      case 4:  // far outside [0, 1]; 1e7 is past the kernels' range on the larger levels
+        o += vec2(pick({1e5f, -3e3f, 2.5e4f, 1e7f}), pick({-3e3f, 1e5f, 0.0f}));
+        log2Size = uniform(-2.0f, float(levels) + 1);
+        break;
+      case 5:  // the seam: i0 the last column of both levels (i0 + 1 wraps to 0), lane 3 also the last row
+        seamLevel = integer(0, std::max(0, levels - 1));
+        log2Size = float(seamLevel) + uniform(0.05f, 0.95f);
+        o.x = float(integer(-3, 3)) + 1.0f - 0.25f / float(std::max(1, w >> seamLevel));
+        break;
+    }
+    const float size = std::exp2(log2Size), angle = uniform(0.0f, 6.2831853f), ratio = uniform(0.1f, 1.0f);
+    const vec2 dx = vec2(std::cos(angle), std::sin(angle)) * size;
+    quadOf(o, dx * texel, vec2(-dx.y, dx.x) * ratio * texel, c);
+    if (seamLevel >= 0)
+      c[3] = vec2(float(integer(-3, 3)) + 1.0f - 0.25f / float(std::max(1, w >> seamLevel)),
+                  float(integer(-3, 3)) + 1.0f - 0.25f / float(std::max(1, h >> seamLevel)));
+  }
+  unsigned lanes() {  // both quads, one, none, or any mix
+    if (integer(0, 2) == 0) return unsigned(integer(0, 255));
+    return pick({0xffu, 0xffu, 0xffu, 0x0fu, 0xf0u, 0x35u, 0x53u, 0x01u, 0x80u, 0x7fu, 0xfeu, 0x0eu, 0xe0u, 0x00u});
+  }
+};
+
+struct NamedSampler {
+  const char* name;
+  SamplerState s;
+};
+// GL_LINEAR_MIPMAP_LINEAR with GL_REPEAT first (the kernel's case), then all that falls back.
+std::vector<NamedSampler> samplers() {
+  auto with = [](const char* name, auto&& set) {
+    SamplerState s;
+    s.borderColor = vec4(0.2f, 0.9f, 0.4f, 0.6f);
+    set(s);
+    return NamedSampler{name, s};
+  };
+  auto wrap = [](Wrap w) { return [w](SamplerState& s) { s.wrapS = s.wrapT = w; }; };
+  auto filter = [](MinFilter f) { return [f](SamplerState& s) { s.minFilter = f; }; };
+  return {with("trilinear, repeat", [](SamplerState&) {}),
+          with("trilinear, clamp to edge", wrap(Wrap::ClampToEdge)),
+          with("trilinear, mirrored repeat", wrap(Wrap::MirroredRepeat)),
+          with("trilinear, clamp to border", wrap(Wrap::ClampToBorder)),
+          with("trilinear, mirror clamp to edge", wrap(Wrap::MirrorClampToEdge)),
+          with("trilinear, repeat s, clamp t", [](SamplerState& s) { s.wrapT = Wrap::ClampToEdge; }),
+          with("trilinear, lod bias and clamps",
+               [](SamplerState& s) { s.lodBias = 0.75f, s.minLod = 0.5f, s.maxLod = 3.25f; }),
+          with("trilinear, exact log2", [](SamplerState& s) { s.lodLog2 = LodLog2::Exact; }),
+          with("trilinear, nearest mag", [](SamplerState& s) { s.magFilter = MagFilter::Nearest; }),
+          with("anisotropic 8", [](SamplerState& s) { s.maxAnisotropy = 8.0f; }),
+          {"nearest", SamplerState::nearest()},
+          {"linear", SamplerState::linear()},
+          with("nearest mipmap nearest", filter(MinFilter::NearestMipmapNearest)),
+          with("linear mipmap nearest", filter(MinFilter::LinearMipmapNearest)),
+          with("nearest mipmap linear", filter(MinFilter::NearestMipmapLinear)),
+          with("EWA", filter(MinFilter::EWA))};
+}
+NamedSampler samplerNamed(std::string_view name) {
+  for (const NamedSampler& s : samplers())
+    if (name == s.name) return s;
+  throw std::invalid_argument(std::string(name));
+}
+
+std::string describe(const char* sampler, const Texture2D& tex, simd::Level level, unsigned lanes, float bias,
+                     const vec2 c[8], int lane, const vec4& want, const vec4& got) {
+  std::ostringstream os;
+  os.precision(9);
+  os << sampler << ", texture " << tex.width() << "x" << tex.height() << " format " << int(tex.format())
+     << ", base level " << tex.baseLevel() << ", " << simd::name(level) << ", lanes 0x" << std::hex << lanes
+     << std::dec << ", bias " << bias << ", lane " << lane << ": want " << want.x << " " << want.y << " " << want.z
+     << " " << want.w << ", got " << got.x << " " << got.y << " " << got.z << " " << got.w << "; c =";
+  for (int l = 0; l < 8; ++l) os << " (" << c[l].x << ", " << c[l].y << ")";
+  return os.str();
+}
+
+// textureQuadPair against two textureQuad calls on one pair: on each SIMD level, each running
+// lane as textureQuad gives it there and as the scalar level gives it, lanes that do not run
+// untouched, and a NaN in lane 3 of a quad where it does not run (it gives no derivative)
+// changes nothing. Counts the lanes that differ in `failures`, reporting the first few.
+void checkPair(const Texture2D& tex, const NamedSampler& ns, const vec2 c[8], unsigned lanes, float bias,
+               int& failures) {
+  LevelGuard guard;
+  auto check = [&](const vec4& got, const vec4& want, const vec2* at, simd::Level level, int lane) {
+    if (!sameBits(got, want) && ++failures <= 8)
+      ADD_FAILURE() << describe(ns.name, tex, level, lanes, bias, at, lane, want, got);
+  };
+  auto quads = [&](const vec2* at, vec4 out[8]) {
+    for (int q = 0; q < 2; ++q) textureQuad(tex, ns.s, at + 4 * q, bias, out + 4 * q, lanes >> (4 * q) & 0xfu);
+  };
+  vec4 reference[8];
+  std::fill(reference, reference + 8, kSentinel);
+  simd::setLevel(simd::Level::Scalar);
+  quads(c, reference);
+  vec2 idle[8];  // lane 3 NaN in each quad where it does not run
+  std::copy(c, c + 8, idle);
+  for (int q = 0; q < 2; ++q)
+    if (!(lanes >> (4 * q + 3) & 1u)) idle[4 * q + 3] = vec2(NAN, NAN);
+  for (simd::Level level : simdLevels()) {
+    simd::setLevel(level);
+    vec4 quad[8], pair[8], pairIdle[8];
+    std::fill(quad, quad + 8, kSentinel);
+    std::fill(pair, pair + 8, kSentinel);
+    std::fill(pairIdle, pairIdle + 8, kSentinel);
+    quads(c, quad);
+    textureQuadPair(tex, ns.s, c, bias, pair, lanes);
+    textureQuadPair(tex, ns.s, idle, bias, pairIdle, lanes);
+    for (int l = 0; l < 8; ++l) {
+      const vec4& want = lanes >> l & 1u ? quad[l] : kSentinel;
+      check(pair[l], want, c, level, l);
+      check(pairIdle[l], want, idle, level, l);
+      check(quad[l], reference[l], c, level, l);  // the SIMD levels agree
+    }
+  }
+}
+
+// checkPair over `count` random pairs.
+void expectPairsMatch(const Texture2D& tex, const NamedSampler& ns, int count, unsigned seed) {
+  PairMaker make{std::mt19937(seed)};
+  const int base = tex.baseLevel(), w = tex.width(base), h = tex.height(base), levels = tex.lastLevel() - base;
+  int failures = 0;
+  for (int n = 0; n < count; ++n) {
+    vec2 c[8];
+    make.quad(w, h, levels, c);
+    make.quad(w, h, levels, c + 4);
+    const unsigned lanes = make.lanes();
+    const float bias = make.pick({0.0f, 0.0f, 0.5f, -1.0f, 1.0f, 1.75f});
+    for (int l = 0; l < 8; ++l)  // NaN in some lanes that do not run (lanes 0-2 still give derivatives)
+      if (!(lanes >> l & 1u) && make.integer(0, 5) == 0) c[l] = vec2(NAN, NAN);
+    checkPair(tex, ns, c, lanes, bias, failures);
+  }
+  EXPECT_EQ(failures, 0) << ns.name << ", texture " << tex.width() << "x" << tex.height();
+}
+
+struct SamplerTextures {
+  Texture2D pow2 = noiseTexture(256, 128, 1);  // non-square: the kernel's case
+  Texture2D npot = noiseTexture(100, 60, 2);
+  Texture2D pow2Base1 = noiseTexture(256, 128, 3);  // levels 1..5 only: a base level and a last level
+  Texture2D red = noiseTexture(64, 64, 4, InternalFormat::R8);
+  Texture2D srgb = noiseTexture(64, 32, 5, InternalFormat::SRGB8_ALPHA8);
+  Texture2D half = noiseTexture(32, 64, 6, InternalFormat::RGBA16F);
+  SamplerTextures() {
+    pow2Base1.setBaseLevel(1);
+    pow2Base1.setMaxLevel(5);
+  }
+};
+
+TEST(QuadPairs, TrilinearPairsAreTwoQuadsOnEverySimdLevel) {
+  const SamplerTextures t;
+  const NamedSampler trilinear = samplerNamed("trilinear, repeat");
+  unsigned seed = 100;
+  for (const Texture2D* tex : {&t.pow2, &t.npot, &t.pow2Base1, &t.red})
+    expectPairsMatch(*tex, trilinear, 6000, ++seed);
+}
+
+// Either quad past the kernels' range while the other is in it: s = 2^22 + 1/2 on the
+// 256-wide base level is x = u - 1/2 = 2^30 + 128, where floorToInt (sample.cpp) stops at
+// 2^30 (column 0) but a plain conversion would give column 128. The footprint's derivatives
+// are along t only (s is the same in all four lanes), so lambda lies between levels 0 and 1.
+TEST(QuadPairs, OneQuadPastTheKernelsRange) {
+  const SamplerTextures t;
+  const NamedSampler trilinear = samplerNamed("trilinear, repeat");
+  const float far = 4194304.5f, dt = 1.5f / 128.0f;
+  const vec2 past[4] = {{far, 0.3f}, {far, 0.3f + dt}, {far, 0.3f - dt}, {far, 0.3f + 0.4f * dt}};
+  const vec2 inside[4] = {{0.61f, 0.2f}, {0.61f + dt, 0.2f}, {0.61f, 0.2f - dt}, {0.61f + dt, 0.2f - dt}};
+  int failures = 0;
+  for (const unsigned lanes : {0xffu, 0x7fu, 0xf7u}) {
+    vec2 c[8];
+    std::copy(inside, inside + 4, c), std::copy(past, past + 4, c + 4);
+    checkPair(t.pow2, trilinear, c, lanes, 0.0f, failures);
+    std::copy(past, past + 4, c), std::copy(inside, inside + 4, c + 4);
+    checkPair(t.pow2, trilinear, c, lanes, 0.0f, failures);
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(QuadPairs, EverySamplerAndFormatGivesTwoQuads) {
+  const SamplerTextures t;
+  unsigned seed = 200;
+  for (const Texture2D* tex : {&t.pow2, &t.npot, &t.pow2Base1, &t.red, &t.srgb, &t.half})
+    for (const NamedSampler& s : samplers()) expectPairsMatch(*tex, s, 300, ++seed);
+}
+
+// The same for cube maps (textureQuadPair on a TextureCube; the AVX-512 kernel
+// trilinearQuadPairCube): quads of directions all round the cube, footprints from well
+// inside a face to across its edges and corners (the per-footprint path), lambda from
+// magnified to beyond the last level, GL_TEXTURE_CUBE_MAP_SEAMLESS on and off.
+TextureCube noiseCube(int size, unsigned seed, InternalFormat format = InternalFormat::RGBA8) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> value(0.0f, 1.0f);
+  std::vector<vec4> rgba(6 * size_t(size) * size_t(size));
+  for (vec4& v : rgba) v = vec4(value(rng), value(rng), value(rng), value(rng));
+  TextureCube cube(format);
+  cube.setLevel(0, size, rgba);
+  cube.generateMipmaps();
+  return cube;
+}
+
+void checkCubePair(const TextureCube& cube, const SamplerState& s, const vec3 r[8], unsigned lanes, float bias,
+                   int& failures) {
+  LevelGuard guard;
+  auto quads = [&](const vec3* at, vec4 out[8]) {
+    for (int q = 0; q < 2; ++q) textureQuad(cube, s, at + 4 * q, bias, out + 4 * q, lanes >> (4 * q) & 0xfu);
+  };
+  vec4 reference[8];
+  std::fill(reference, reference + 8, kSentinel);
+  simd::setLevel(simd::Level::Scalar);
+  quads(r, reference);
+  for (simd::Level level : simdLevels()) {
+    simd::setLevel(level);
+    vec4 quad[8], pair[8];
+    std::fill(quad, quad + 8, kSentinel);
+    std::fill(pair, pair + 8, kSentinel);
+    quads(r, quad);
+    textureQuadPair(cube, s, r, bias, pair, lanes);
+    for (int l = 0; l < 8; ++l) {
+      const vec4& want = lanes >> l & 1u ? quad[l] : kSentinel;
+      if ((!sameBits(pair[l], want) || !sameBits(quad[l], reference[l])) && ++failures <= 8)
+        ADD_FAILURE() << "cube " << cube.size(0) << ", seamless " << s.cubeMapSeamless << ", " << simd::name(level)
+                      << ", lanes 0x" << std::hex << lanes << std::dec << ", bias " << bias << ", lane " << l
+                      << ": want " << want.x << " " << want.y << " " << want.z << " " << want.w << ", got "
+                      << pair[l].x << " " << pair[l].y << " " << pair[l].z << " " << pair[l].w << "; r = ("
+                      << r[l].x << ", " << r[l].y << ", " << r[l].z << ")";
+    }
+  }
+}
+
+TEST(QuadPairs, CubeMapPairsAreTwoQuadsOnEverySimdLevel) {
+  const TextureCube cube = noiseCube(64, 7), srgb = noiseCube(16, 8, InternalFormat::SRGB8_ALPHA8);
+  PairMaker make{std::mt19937(300)};
+  int failures = 0;
+  for (int n = 0; n < 6000; ++n) {
+    SamplerState s;
+    s.cubeMapSeamless = make.integer(0, 3) != 0;
+    if (make.integer(0, 9) == 0) s.minFilter = MinFilter::LinearMipmapNearest;
+    vec3 r[8];
+    for (int q = 0; q < 2; ++q) {
+      // A direction anywhere (every face), a footprint of 2^k texels of the base level
+      // (about 2 / 64 of a face's side per unit of direction near a face's centre).
+      const vec3 o(make.uniform(-1, 1), make.uniform(-1, 1), make.uniform(-1, 1));
+      const float size = std::exp2(make.uniform(-4.0f, 8.0f)) / 32.0f;
+      const vec3 dx = vec3(make.uniform(-1, 1), make.uniform(-1, 1), make.uniform(-1, 1)) * size;
+      const vec3 dy = vec3(make.uniform(-1, 1), make.uniform(-1, 1), make.uniform(-1, 1)) * size;
+      r[4 * q] = o, r[4 * q + 1] = o + dx, r[4 * q + 2] = o - dy, r[4 * q + 3] = o + dx - dy;
+    }
+    const unsigned lanes = make.lanes();
+    for (int l = 0; l < 8; ++l)  // NaN in some lanes that do not run
+      if (!(lanes >> l & 1u) && make.integer(0, 5) == 0) r[l] = vec3(NAN);
+    const float bias = make.pick({0.0f, 0.0f, 0.5f, -1.0f, 2.0f});
+    checkCubePair(n % 10 == 9 ? srgb : cube, s, r, lanes, bias, failures);
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+// --- 2. the rasterizer ---------------------------------------------------------------------
+// A textured, shaded shader in all three forms, gl_FragCoord and gl_FrontFacing included (the
+// scene's triangles face both ways; a pair's quads may be of different triangles). It counts
+// the lanes its pair form shades (breaking hiddenSurfaceRemoval's promise on purpose, to show
+// which paths ran).
+struct ShadedPair {
+  struct Uniforms {
+    mat4 mvp;
+    const Texture2D* tex;
+    SamplerState sampler;
+    std::atomic<int>* pairLanes = nullptr;
+  };
+  struct Varyings {
+    vec2 uv;
+    float shade;
+  };
+  static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) {
+    gl.position = u.mvp * vec4(vec3(in[0]), 1.0f);
+    return {vec2(in[1]), in[2].x};
+  }
+  static vec4 shade(vec4 texel, const Varyings& v, vec4 fragCoord, bool frontFacing) {
+    const float light = frontFacing ? v.shade : 0.5f * v.shade;
+    return vec4(vec3(texel) * light + vec3(0.25f * fragCoord.z), 0.5f * texel.a + 0.5f * glm::fract(v.uv.x));
+  }
+  static constexpr bool hiddenSurfaceRemoval = true;
+  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
+    return shade(texture(*u.tex, u.sampler, f, &Varyings::uv), f.in(), f.fragCoord, f.frontFacing);
+  }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+    texture(*u.tex, u.sampler, q, &Varyings::uv, color);
+    q.forEachLane([&](int l) { color[l] = shade(color[l], q.in(l), q.fragCoord(l), q.frontFacing); });
+  }
+  static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
+    if (u.pairLanes) u.pairLanes->fetch_add(std::popcount(p.lanes()), std::memory_order_relaxed);
+    texture(*u.tex, u.sampler, p, &Varyings::uv, color);
+    p.forEachLane([&](int l) {
+      const QuadFragment<Varyings>& q = p.quad[l >> 2];
+      color[l] = shade(color[l], p.in(l), q.fragCoord(l & 3), q.frontFacing);
+    });
+  }
+};
+
+// S with its pair form hidden: the rasterizer shades quad by quad.
+template <class S>
+struct QuadOnly {
+  using Uniforms = typename S::Uniforms;
+  using Varyings = typename S::Varyings;
+  static constexpr bool hiddenSurfaceRemoval = HiddenSurfaceRemovable<S>;
+  static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return S::vertex(u, in, gl); }
+  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return S::fragment(u, f); }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 c[4]) { S::fragmentQuad(u, q, c); }
+};
+// S lane by lane, always forward: the reference.
+template <class S>
+struct PerLane {
+  using Uniforms = typename S::Uniforms;
+  using Varyings = typename S::Varyings;
+  static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return S::vertex(u, in, gl); }
+  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return S::fragment(u, f); }
+};
+static_assert(raster::HasQuadPairForm<ShadedPair>);
+static_assert(!raster::HasQuadPairForm<QuadOnly<ShadedPair>> && raster::HasQuadForm<QuadOnly<ShadedPair>>);
+static_assert(!raster::HasQuadForm<PerLane<ShadedPair>>);
+static_assert(HiddenSurfaceRemovable<QuadOnly<ShadedPair>> && !HiddenSurfaceRemovable<PerLane<ShadedPair>>);
+
+constexpr int kW = 157, kH = 93;  // odd: partial quads and tiles at the border
+
+// Random triangles in perspective, many deep, tilted, some through the near plane, their
+// texture coordinates from magnified to past the last level; two draws.
+struct TriangleScene {
+  std::vector<vec3> pos;
+  std::vector<vec2> uv;
+  std::vector<float> shade;
+  mat4 mvp;
+  TriangleScene(unsigned seed, int count) {
+    std::mt19937 rng(seed);
+    auto uniform = [&](float a, float b) { return std::uniform_real_distribution<float>(a, b)(rng); };
+    Camera cam;
+    cam.eye = vec3(0);
+    cam.target = vec3(0, 0, -1);
+    cam.fovY = 60.0f;
+    cam.zNear = 0.5f;
+    cam.zFar = 40.0f;
+    mvp = cam.projection(float(kW) / float(kH)) * cam.view();
+    for (int k = 0; k < count; ++k) {
+      const float depth = uniform(1.0f, 20.0f), size = uniform(0.2f, 0.6f) * depth;
+      const vec3 centre(uniform(-0.8f, 0.8f) * depth, uniform(-0.5f, 0.5f) * depth, -depth);
+      const float uvScale = std::exp2(uniform(-4.0f, 8.0f)), s = uniform(0.3f, 1.0f);
+      const vec2 uvBase(uniform(-4.0f, 4.0f), uniform(-4.0f, 4.0f));
+      for (int i = 0; i < 3; ++i) {
+        pos.push_back(centre + vec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)) * size);
+        uv.push_back(uvBase + vec2(uniform(0, 1), uniform(0, 1)) * uvScale);
+        shade.push_back(s);
+      }
+    }
+  }
+  template <class S>
+  Picture draw(const typename S::Uniforms& u, HiddenSurfaces mode, int threads) const {
+    Context ctx(threads);
+    ctx.setHiddenSurfaces(mode);
+    Framebuffer fb(kW, kH);
+    fb.clearColor(vec4(0.1f, 0.2f, 0.3f, 1.0f));
+    fb.clearDepth(1.0f);
+    VertexArray va;
+    va.setAttrib<vec3>(0, std::span<const vec3>(pos), 3);
+    va.setAttrib<vec2>(1, std::span<const vec2>(uv), 2);
+    va.setAttrib<float>(2, std::span<const float>(shade), 1);
+    DrawState st;
+    st.depth = {true, DepthFunc::Less, true};
+    const size_t half = pos.size() / 6 * 3;
+    texel::draw<S>(ctx, fb, st, va, u, DrawCall::arrays(0, half));
+    texel::draw<S>(ctx, fb, st, va, u, DrawCall::arrays(half, pos.size() - half));
+    return pictureOf(fb);
+  }
+};
+
+TEST(QuadPairs, PairFormDrawsTheQuadAndPerLanePictures) {
+  LevelGuard guard;
+  const TriangleScene scene(7, 160);
+  const Texture2D pow2 = noiseTexture(256, 128, 11), npot = noiseTexture(100, 60, 12);
+  for (simd::Level level : simdLevels()) {
+    simd::setLevel(level);
+    for (const Texture2D* tex : {&pow2, &npot})
+      for (const char* sampler : {"trilinear, repeat", "trilinear, clamp to edge", "anisotropic 8",
+                                  "linear mipmap nearest"}) {
+        const SamplerState s = samplerNamed(sampler).s;
+        const std::string name =
+            std::string(simd::name(level)) + ", " + sampler + ", texture " + std::to_string(tex->width());
+        ShadedPair::Uniforms u{scene.mvp, tex, s};
+        const Picture reference = scene.draw<PerLane<ShadedPair>>(u, HiddenSurfaces::Off, 1);
+        const Picture clear = scene.draw<PerLane<ShadedPair>>({mat4(0.0f), tex, s}, HiddenSurfaces::Off, 1);
+        ASSERT_GT(differing(reference, clear), size_t(kW * kH) * 8 / 10) << name << ": the scene covers the frame";
+        int lanes[2] = {};  // the pair form's lanes, forward and resolved
+        for (HiddenSurfaces mode : {HiddenSurfaces::Off, HiddenSurfaces::Always})
+          for (int threads : {1, 2}) {
+            const std::string how = name + (mode == HiddenSurfaces::Off ? ", forward, " : ", resolved, ") +
+                                    std::to_string(threads) + " threads";
+            std::atomic<int> counted{0};
+            u.pairLanes = &counted;
+            EXPECT_EQ(differing(scene.draw<ShadedPair>(u, mode, threads), reference), 0u) << how << ", pair form";
+            lanes[mode == HiddenSurfaces::Always] = counted.load();
+            u.pairLanes = nullptr;
+            EXPECT_EQ(differing(scene.draw<QuadOnly<ShadedPair>>(u, mode, threads), reference), 0u)
+                << how << ", quad form";
+            EXPECT_EQ(differing(scene.draw<PerLane<ShadedPair>>(u, mode, threads), reference), 0u)
+                << how << ", per lane";
+          }
+        EXPECT_GT(lanes[1], kW * kH / 2) << name << ": the pair form shades the resolved pass";
+        EXPECT_GT(4 * lanes[0], 5 * lanes[1]) << name << ": forward shades hidden fragments too";
+      }
+  }
+}
+
+// --- 3. discard in a pair form (forward: no hiddenSurfaceRemoval) ----------------------------
+// Lanes discarded by their texel and by gl_FragCoord; the coordinate an expression of the
+// varyings (texture()'s other overload).
+struct DiscardingPair {
+  struct Uniforms {
+    mat4 mvp;
+    const Texture2D* tex;
+    SamplerState sampler;
+    bool discarding = true;
+  };
+  using Varyings = ShadedPair::Varyings;
+  static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) {
+    gl.position = u.mvp * vec4(vec3(in[0]), 1.0f);
+    return {vec2(in[1]), in[2].x};
+  }
+  static vec2 coord(const Varyings& v) { return v.uv * 0.5f + vec2(0.125f, 0.0f); }
+  static bool cut(const Uniforms& u, vec4 texel, vec4 fragCoord) {
+    return u.discarding && (texel.g < 0.35f || (int(fragCoord.x) + 2 * int(fragCoord.y)) % 7 == 0);
+  }
+  static vec4 color(vec4 texel, const Varyings& v) { return vec4(vec3(texel) * v.shade, 1.0f); }
+  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
+    const vec4 t = texture(*u.tex, u.sampler, f, [](const Varyings& v) { return coord(v); });
+    if (cut(u, t, f.fragCoord)) f.discard();
+    return color(t, f.in());
+  }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 c[4]) {
+    texture(*u.tex, u.sampler, q, [](const Varyings& v) { return coord(v); }, c);
+    q.forEachLane([&](int l) {
+      if (cut(u, c[l], q.fragCoord(l))) q.discard(l);
+      c[l] = color(c[l], q.in(l));
+    });
+  }
+  static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 c[8]) {
+    texture(*u.tex, u.sampler, p, [](const Varyings& v) { return coord(v); }, c);
+    p.forEachLane([&](int l) {
+      if (cut(u, c[l], p.quad[l >> 2].fragCoord(l & 3))) p.discard(l);
+      c[l] = color(c[l], p.in(l));
+    });
+  }
+};
+static_assert(raster::HasQuadPairForm<DiscardingPair> && !HiddenSurfaceRemovable<DiscardingPair>);
+static_assert(!raster::HasQuadPairForm<QuadOnly<DiscardingPair>>);
+
+TEST(QuadPairs, DiscardInThePairFormWritesWhatTheQuadFormWrites) {
+  const TriangleScene scene(8, 160);
+  const Texture2D tex = noiseTexture(128, 64, 13);
+  DiscardingPair::Uniforms u{scene.mvp, &tex, SamplerState{}};
+  const Picture reference = scene.draw<PerLane<DiscardingPair>>(u, HiddenSurfaces::Off, 1);
+  for (HiddenSurfaces mode : {HiddenSurfaces::Off, HiddenSurfaces::Always})  // Always: forward all the same
+    for (int threads : {1, 2}) {
+      const std::string how =
+          std::string(mode == HiddenSurfaces::Off ? "off, " : "always, ") + std::to_string(threads) + " threads";
+      EXPECT_EQ(differing(scene.draw<DiscardingPair>(u, mode, threads), reference), 0u) << how << ", pair form";
+      EXPECT_EQ(differing(scene.draw<QuadOnly<DiscardingPair>>(u, mode, threads), reference), 0u)
+          << how << ", quad form";
+    }
+  // The discards are there: without them, much of the picture differs (nearer fragments kept).
+  u.discarding = false;
+  const size_t changed = differing(scene.draw<DiscardingPair>(u, HiddenSurfaces::Off, 1), reference);
+  EXPECT_GT(changed, size_t(kW * kH) / 5);
+  EXPECT_LT(changed, size_t(kW * kH) * 19 / 20);
+}
+
+}  // namespace
+}  // namespace texel
