@@ -195,11 +195,10 @@ ResolveCounts rasterizeTileResolved(std::span<const uint32_t> bin, TriangleOf&& 
     stamps.resize(bin.size(), 0);
   }
   ++stamp;
-  // With a pair form, quads are shaded two at a time, whoever owns them: in this pass no two
-  // shadings share a pixel and none writes depth, so their order does not matter.
-  PreparedQuad<Shader, N> prepared[2];
-  const setup::Triangle<N>* preparedTriangle[2] = {nullptr, nullptr};
-  int count = 0;
+  // With a pair form, quads are shaded in batches, two at a time, whoever owns them: in this
+  // pass no two shadings share a pixel and none writes depth, so their order does not matter.
+  QuadBatch<Shader, N, QuadPass::Resolved> batch;
+  PreparedQuad<Shader, N> quad;  // without a pair form, each quad in turn
   QuadScratch scratch;
   for (int qy = owners.y0; qy < r.y1; qy += 2)
     for (int qx = owners.x0; qx < r.x1; qx += 2) {
@@ -229,19 +228,18 @@ ResolveCounts rasterizeTileResolved(std::span<const uint32_t> bin, TriangleOf&& 
         edgesAt(t, qx, qy, e);
         ++counts.shadedQuads;
         if constexpr (HasQuadPairForm<Shader>) {
-          prepareQuad<Shader, N, QuadPass::Resolved>(o.planes, st, target, qx, qy, e, o.steps, lanes, prepared[count]);
-          preparedTriangle[count] = &t;
-          if (++count < 2) continue;
-          shadePreparedPair<Shader, N, QuadPass::Resolved>(*preparedTriangle[0], *preparedTriangle[1], st, u, prepared[0],
-                                                           prepared[1]);
-          count = 0;
+          prepareQuad<Shader, N, QuadPass::Resolved>(o.planes, st, target, qx, qy, e, o.steps, lanes, batch.next());
+          batch.add(t);
+          if (batch.count == batch.kMax) batch.shade(st, u);
         } else {
-          shadeQuad<Shader, N, QuadPass::Resolved>(t, o.planes, st, u, target, qx, qy, e, o.steps, lanes, prepared[0],
+          shadeQuad<Shader, N, QuadPass::Resolved>(t, o.planes, st, u, target, qx, qy, e, o.steps, lanes, quad,
                                                    scratch);
         }
       }
     }
-  if (count) shadePrepared<Shader, N, QuadPass::Resolved>(*preparedTriangle[0], st, u, prepared[0], scratch);
+  if constexpr (HasQuadPairForm<Shader>) {
+    if (batch.count) batch.shade(st, u);
+  }
   return counts;
 }
 

@@ -391,18 +391,42 @@ void shadePrepared(const setup::Triangle<N>& t, const DrawState& st, const typen
   writeQuad<Shader, N, kPass>(st, p, colors, discarded);
 }
 
-// Shades two prepared quads (of triangles t0 and t1) in one call of the shader's pair form,
-// and writes them. The caller pairs only quads whose order does not matter: no pixel in
-// common, and no depth test of one that the other's depth write could change.
+// Prepared quads waiting to be shaded by a shader's pair form: up to kMax of them, shaded two
+// at a time (a leftover one by the quad form) and then written. The pairs' lookups run back
+// to back, so that the core overlaps one pair's chain of latencies (derivatives, lambda, the
+// levels, the gathers) with the next pair's work. The caller batches only quads whose order
+// does not matter: no pixel in common, and no depth test that another's depth write could
+// change.
 template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
-void shadePreparedPair(const setup::Triangle<N>& t0, const setup::Triangle<N>& t1, const DrawState& st,
-                       const typename Shader::Uniforms& u, PreparedQuad<Shader, N>& p0, PreparedQuad<Shader, N>& p1) {
-  QuadPair<typename Shader::Varyings> pair{{quadFragment(t0, p0), quadFragment(t1, p1)}};
-  vec4 colors[8] = {};
-  Shader::fragmentQuadPair(u, pair, colors);
-  writeQuad<Shader, N, kPass>(st, p0, colors, pair.quad[0].discarded);
-  writeQuad<Shader, N, kPass>(st, p1, colors + 4, pair.quad[1].discarded);
-}
+struct QuadBatch {
+  static constexpr int kMax = 4;
+  PreparedQuad<Shader, N> quads[kMax];
+  const setup::Triangle<N>* triangles[kMax] = {};
+  int count = 0;
+
+  PreparedQuad<Shader, N>& next() { return quads[count]; }
+  void add(const setup::Triangle<N>& t) { triangles[count++] = &t; }  // next() was prepared for t
+
+  void shade(const DrawState& st, const typename Shader::Uniforms& u) {
+    vec4 colors[4 * kMax] = {};  // lanes that do not run stay 0 (packRGBA8 converts all four)
+    unsigned discarded[kMax] = {};
+    int k = 0;
+    for (; k + 2 <= count; k += 2) {
+      QuadPair<typename Shader::Varyings> pair{{quadFragment(*triangles[k], quads[k]),
+                                                quadFragment(*triangles[k + 1], quads[k + 1])}};
+      Shader::fragmentQuadPair(u, pair, colors + 4 * k);
+      discarded[k] = pair.quad[0].discarded;
+      discarded[k + 1] = pair.quad[1].discarded;
+    }
+    if (k < count) {
+      QuadFragment<typename Shader::Varyings> q = quadFragment(*triangles[k], quads[k]);
+      Shader::fragmentQuad(u, q, colors + 4 * k);
+      discarded[k] = q.discarded;
+    }
+    for (int i = 0; i < count; ++i) writeQuad<Shader, N, kPass>(st, quads[i], colors + 4 * i, discarded[i]);
+    count = 0;
+  }
+};
 
 // Interpolates, tests and shades one quad whose lanes in `mask` are covered; e holds the
 // edge functions at the centre of its bottom-left pixel (lane 2).
@@ -549,27 +573,33 @@ void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const T
   }
 }
 
+// The area in pixels, of a triangle's bounding box within a tile, from which the forward
+// pass batches four quads rather than two (QuadBatch): measured on the bench scenes, four
+// gain 10 % on `plane`'s two large triangles and lose 5 % on `envmap`'s 30-pixel ones.
+inline constexpr int kLargeTriangle = 1024;
+
 // Rasterizes the triangle over the tile: every covered quad interpolated, depth-tested,
-// shaded and written in turn — or, for a shader with a pair form, two quads at a time (the
-// quads of one triangle share no pixel, so one's depth write cannot change the other's test).
+// shaded and written in turn — or, for a shader with a pair form, in batches shaded two quads
+// at a time (the quads of one triangle share no pixel, so one's depth write cannot change
+// another's test).
 template <class Shader, int N>
 void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const DrawState& st,
                        const typename Shader::Uniforms& u, const PixelTarget& target) {
   const LanePlanes<N> planes = LanePlanes<N>::template of<Shader>(t);
   const EdgeSteps steps = EdgeSteps::of(t);
   if constexpr (HasQuadPairForm<Shader>) {
-    PreparedQuad<Shader, N> pending[2];
-    int count = 0;
+    // Batches of four where the triangle covers much of the tile; of two (one pair) for the
+    // small triangles of a finely tessellated mesh, whose quads come a few at a time.
+    const int w = std::min(t.maxX + 1, r.x1) - std::max(t.minX, r.x0);
+    const int h = std::min(t.maxY + 1, r.y1) - std::max(t.minY, r.y0);
+    const int size = w * h >= kLargeTriangle ? QuadBatch<Shader, N>::kMax : 2;
+    QuadBatch<Shader, N> batch;
     forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
-      if (!prepareQuad<Shader, N>(planes, st, target, qx, qy, e, steps, mask, pending[count])) return;
-      if (++count < 2) return;
-      shadePreparedPair<Shader, N>(t, t, st, u, pending[0], pending[1]);
-      count = 0;
+      if (!prepareQuad<Shader, N>(planes, st, target, qx, qy, e, steps, mask, batch.next())) return;
+      batch.add(t);
+      if (batch.count == size) batch.shade(st, u);
     });
-    if (count) {
-      QuadScratch scratch;
-      shadePrepared<Shader, N>(t, st, u, pending[0], scratch);
-    }
+    if (batch.count) batch.shade(st, u);
   } else {
     PreparedQuad<Shader, N> quad;
     QuadScratch scratch;
