@@ -204,11 +204,22 @@ void BM_Sample2DPerLane(benchmark::State& state) {
 }
 BENCHMARK(BM_Sample2DPerLane);
 
-void BM_SampleCube(benchmark::State& state) {
+// A mipmapped 128^2 cube map of one colour.
+TextureCube benchCube() {
   std::vector<vec4> rgba(6 * 128 * 128, vec4(0.5f, 0.25f, 0.75f, 1.0f));
   TextureCube cube;
   cube.setLevel(0, 128, rgba);
   cube.generateMipmaps();
+  return cube;
+}
+// A quad's directions sweeping round the cube map.
+vec3 sweep(int q) {
+  const float a = float(q) * 0.0061f;
+  return vec3(std::cos(a), 0.3f, std::sin(a));
+}
+
+void BM_SampleCube(benchmark::State& state) {
+  const TextureCube cube = benchCube();
   const SamplerState s;
   for (auto _ : state) {
     vec4 sum(0);
@@ -225,16 +236,10 @@ BENCHMARK(BM_SampleCube);
 // Quads of directions sweeping round a cube map (textureQuad, as texture() in a quad form),
 // with GL_TEXTURE_CUBE_MAP_SEAMLESS on (arg 1) and off (arg 0, GL's default).
 void BM_SampleCubeQuad(benchmark::State& state) {
-  std::vector<vec4> rgba(6 * 128 * 128, vec4(0.5f, 0.25f, 0.75f, 1.0f));
-  TextureCube cube;
-  cube.setLevel(0, 128, rgba);
-  cube.generateMipmaps();
+  const TextureCube cube = benchCube();
   SamplerState s;
   s.cubeMapSeamless = state.range(0) != 0;
-  lookUpQuads(state, cube, s, vec3(0.006f, 0, 0), vec3(0, 0.006f, 0), [](int q) {
-    const float a = float(q) * 0.0061f;
-    return vec3(std::cos(a), 0.3f, std::sin(a));
-  });
+  lookUpQuads(state, cube, s, vec3(0.006f, 0, 0), vec3(0, 0.006f, 0), sweep);
   state.SetLabel(std::string(s.cubeMapSeamless ? "seamless " : "per face ") + simd::name(simd::active()));
 }
 BENCHMARK(BM_SampleCubeQuad)->Arg(0)->Arg(1);
@@ -242,19 +247,10 @@ BENCHMARK(BM_SampleCubeQuad)->Arg(0)->Arg(1);
 // BM_SampleCubeQuad's seamless quads one at a time (arg 0) and two at a time (arg 1,
 // textureQuadPair: both quads' sixteen footprints in one AVX-512 kernel).
 void BM_SampleCubePair(benchmark::State& state) {
-  std::vector<vec4> rgba(6 * 128 * 128, vec4(0.5f, 0.25f, 0.75f, 1.0f));
-  TextureCube cube;
-  cube.setLevel(0, 128, rgba);
-  cube.generateMipmaps();
+  const TextureCube cube = benchCube();
   SamplerState s;
   s.cubeMapSeamless = true;
-  lookUpQuads(
-      state, cube, s, vec3(0.006f, 0, 0), vec3(0, 0.006f, 0),
-      [](int q) {
-        const float a = float(q) * 0.0061f;
-        return vec3(std::cos(a), 0.3f, std::sin(a));
-      },
-      state.range(0) != 0);
+  lookUpQuads(state, cube, s, vec3(0.006f, 0, 0), vec3(0, 0.006f, 0), sweep, state.range(0) != 0);
   state.SetLabel(std::string(state.range(0) ? "pairs " : "quads ") + simd::name(simd::active()));
 }
 BENCHMARK(BM_SampleCubePair)->Arg(0)->Arg(1);

@@ -50,6 +50,20 @@ void baseColor(const MaterialUniforms& u, const QuadPair<V>& p, vec2 V::*uv, vec
   }
 }
 
+// The quad and pair forms of a shader that lights the material's colour quad by quad
+// (Shader::light, on one quad's four lanes at once): the colours looked up, then lit.
+template <class Shader, class V>
+void litQuad(const MaterialUniforms& u, const QuadFragment<V>& q, vec4 color[4]) {
+  baseColor(u, q, &V::uv, color);
+  Shader::light(u, q, color);
+}
+template <class Shader, class V>
+void litQuadPair(const MaterialUniforms& u, const QuadPair<V>& p, vec4 color[8]) {
+  baseColor(u, p, &V::uv, color);  // both quads' lookups at once
+  Shader::light(u, p.quad[0], color);
+  Shader::light(u, p.quad[1], color + 4);
+}
+
 // The lit colour of each running lane of a quad, as the shaders' lit() makes it:
 // vec4(vec3(c) * diffuse + specular, c.a).
 template <class V>
@@ -111,13 +125,10 @@ struct Flat {
     applyPhong(phong(u.light, facing, normalize(-p), q.lanes), q, color);
   }
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
-    baseColor(u, q, &Varyings::uv, color);
-    light(u, q, color);
+    litQuad<Flat>(u, q, color);
   }
   static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
-    baseColor(u, p, &Varyings::uv, color);
-    light(u, p.quad[0], color);
-    light(u, p.quad[1], color + 4);
+    litQuadPair<Flat>(u, p, color);
   }
 };
 
@@ -180,13 +191,10 @@ struct Phong {
     applyPhong(phong(u.light, N, normalize(-q.inQuad(&Varyings::eyePos)), q.lanes), q, color);
   }
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
-    baseColor(u, q, &Varyings::uv, color);
-    light(u, q, color);
+    litQuad<Phong>(u, q, color);
   }
   static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
-    baseColor(u, p, &Varyings::uv, color);
-    light(u, p.quad[0], color);
-    light(u, p.quad[1], color + 4);
+    litQuadPair<Phong>(u, p, color);
   }
 };
 
