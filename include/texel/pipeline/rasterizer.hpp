@@ -428,6 +428,18 @@ struct QuadBatch {
   }
 };
 
+// Shades two prepared quads of triangle t in one call of the shader's pair form, and writes
+// them (QuadBatch's work for one pair, without its bookkeeping).
+template <class Shader, int N>
+void shadePreparedPair(const setup::Triangle<N>& t, const DrawState& st, const typename Shader::Uniforms& u,
+                       PreparedQuad<Shader, N> (&p)[2]) {
+  QuadPair<typename Shader::Varyings> pair{{quadFragment(t, p[0]), quadFragment(t, p[1])}};
+  vec4 colors[8] = {};
+  Shader::fragmentQuadPair(u, pair, colors);
+  writeQuad<Shader, N>(st, p[0], colors, pair.quad[0].discarded);
+  writeQuad<Shader, N>(st, p[1], colors + 4, pair.quad[1].discarded);
+}
+
 // Interpolates, tests and shades one quad whose lanes in `mask` are covered; e holds the
 // edge functions at the centre of its bottom-left pixel (lane 2).
 template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
@@ -574,8 +586,9 @@ void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const T
 }
 
 // The area in pixels, of a triangle's bounding box within a tile, from which the forward
-// pass batches four quads rather than two (QuadBatch): measured on the bench scenes, four
-// gain 10 % on `plane`'s two large triangles and lose 5 % on `envmap`'s 30-pixel ones.
+// pass batches four quads (QuadBatch) rather than shading one pair at a time: measured on
+// the bench scenes, batches of four gain 10 % on `plane`'s two large triangles and lose 5 %
+// on `envmap`'s 30-pixel ones.
 inline constexpr int kLargeTriangle = 1024;
 
 // Rasterizes the triangle over the tile: every covered quad interpolated, depth-tested,
@@ -588,18 +601,32 @@ void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const Dra
   const LanePlanes<N> planes = LanePlanes<N>::template of<Shader>(t);
   const EdgeSteps steps = EdgeSteps::of(t);
   if constexpr (HasQuadPairForm<Shader>) {
-    // Batches of four where the triangle covers much of the tile; of two (one pair) for the
-    // small triangles of a finely tessellated mesh, whose quads come a few at a time.
+    // Batches of four where the triangle covers much of the tile; for the small triangles
+    // of a finely tessellated mesh, whose quads come a few at a time, one pair at a time.
     const int w = std::min(t.maxX + 1, r.x1) - std::max(t.minX, r.x0);
     const int h = std::min(t.maxY + 1, r.y1) - std::max(t.minY, r.y0);
-    const int size = w * h >= kLargeTriangle ? QuadBatch<Shader, N>::kMax : 2;
-    QuadBatch<Shader, N> batch;
-    forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
-      if (!prepareQuad<Shader, N>(planes, st, target, qx, qy, e, steps, mask, batch.next())) return;
-      batch.add(t);
-      if (batch.count == size) batch.shade(st, u);
-    });
-    if (batch.count) batch.shade(st, u);
+    if (w * h >= kLargeTriangle) {
+      QuadBatch<Shader, N> batch;
+      forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
+        if (!prepareQuad<Shader, N>(planes, st, target, qx, qy, e, steps, mask, batch.next())) return;
+        batch.add(t);
+        if (batch.count == batch.kMax) batch.shade(st, u);
+      });
+      if (batch.count) batch.shade(st, u);
+    } else {
+      PreparedQuad<Shader, N> pair[2];
+      int count = 0;
+      forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
+        if (!prepareQuad<Shader, N>(planes, st, target, qx, qy, e, steps, mask, pair[count])) return;
+        if (++count < 2) return;
+        shadePreparedPair<Shader, N>(t, st, u, pair);
+        count = 0;
+      });
+      if (count) {
+        QuadScratch scratch;
+        shadePrepared<Shader, N>(t, st, u, pair[0], scratch);
+      }
+    }
   } else {
     PreparedQuad<Shader, N> quad;
     QuadScratch scratch;
