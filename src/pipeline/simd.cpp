@@ -12,7 +12,10 @@ namespace {
 Level detect() {
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
   __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl"))
+  // AVX-512: F, BW (the 16-bit lerps), VL (256-bit EVEX) and DQ (the pair kernels' 256-bit
+  // extracts), which every AVX-512 CPU with BW and VL also has.
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") &&
+      __builtin_cpu_supports("avx512dq"))
     return Level::AVX512;
   if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return Level::AVX2;
 #endif

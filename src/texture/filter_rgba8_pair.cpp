@@ -1,8 +1,9 @@
 // GL_LINEAR_MIPMAP_LINEAR for two quads at once — a 4x2 stamp — on AVX-512 (see
-// filter_rgba8.hpp, trilinearQuadPair). Sixteen lanes to a 512-bit register: lane 4 m + k is
-// lane k of the quad on level m of `levels` (quad 0's lower and upper level, then quad 1's),
-// so that the coordinate arithmetic, the wrap, the gathers' addresses and the Q15 filter run
-// once for both quads, each lane exactly as trilinearQuad's kernel computes it. Compiled with
+// filter_rgba8.hpp, trilinearQuadPair and trilinearQuadPairCube). Sixteen lanes to a 512-bit
+// register: lane 4 m + k is lane k of the quad on level m of `levels` (quad 0's lower and
+// upper level, then quad 1's), so that the coordinate arithmetic, the wrap or the face's
+// texel offset, the gathers' addresses and the Q15 filter run once for both quads, each lane
+// exactly as trilinearQuad's or trilinearQuadCube's kernel computes it. Compiled with
 // -ffp-contract=off, like filter_rgba8.cpp, so that no multiply-add is fused.
 #include "filter_rgba8.hpp"
 
