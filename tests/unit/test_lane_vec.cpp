@@ -1,17 +1,23 @@
 // The quad forms' four-lane arithmetic (texel/pipeline/lane_vec.hpp, quad_lanes.hpp) gives
 // each lane exactly what the one-lane glm code gives: the same bits for ordinary, tiny, huge,
 // zero and infinite inputs, and a NaN where it gives a NaN. The four-colour packRGBA8 equals
-// the one-colour one.
+// the one-colour one. The edge functions' conversion to floats two lanes at a time
+// (Lanes4::fromInt64Below2p51) gives cvtsi2ss's floats, and the rasterizer takes it only
+// where it may.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "texel/pipeline/framebuffer.hpp"
 #include "texel/pipeline/lane_vec.hpp"
+#include "texel/pipeline/rasterizer.hpp"
+#include "texel/pipeline/setup.hpp"
 
 namespace texel {
 namespace {
@@ -126,6 +132,72 @@ TEST(LaneVec, FourColourPackEqualsOneColourPack) {
     packRGBA8(c, packed);
     for (int l = 0; l < 4; ++l) ASSERT_EQ(packed[l], packRGBA8(c[l])) << "trial " << trial << " lane " << l;
   }
+}
+
+// Every int64 in [-2^51, 2^51) converts to the float that float(int64_t) gives: the values
+// that round (more than 24 significant bits, ties included) and the range's ends.
+TEST(LaneVec, EdgeValuesConvertAsCvtsi2ss) {
+  const int64_t limit = int64_t(1) << 51;
+  std::vector<int64_t> values = {0, 1, -1, limit - 1, -limit, -limit + 1, (int64_t(1) << 24) + 1,
+                                 (int64_t(1) << 25) + 1, (int64_t(1) << 25) + 3,  // ties to even, both ways
+                                 -((int64_t(1) << 25) + 1), (int64_t(1) << 50) + 12345, 16777217, -16777217};
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 4000; ++i) {
+    const int bits = int(rng() % 52);  // magnitudes of every size up to 2^51
+    const int64_t v = int64_t(rng() & ((uint64_t(1) << bits) - 1));
+    values.push_back(rng() & 1 ? v : -v);
+  }
+  for (size_t i = 0; i + 4 <= values.size(); i += 2) {
+    const int64_t base = values[i] / 2;  // base + offset stays in range
+    alignas(16) int64_t offset[4];
+    int64_t sums[4];
+    for (int l = 0; l < 4; ++l) {
+      sums[l] = values[i + size_t(l)];
+      offset[l] = sums[l] - base;
+    }
+    const raster::Lanes4 got = raster::Lanes4::fromInt64Below2p51(base, offset);
+    for (int l = 0; l < 4; ++l)
+      ASSERT_EQ(std::bit_cast<uint32_t>(got[l]), std::bit_cast<uint32_t>(float(sums[l]))) << sums[l];
+  }
+}
+
+// EdgeSteps says which triangles' edge functions fromInt64Below2p51 may take, and QuadDepth
+// gives the same barycentrics and depth either way.
+TEST(LaneVec, QuadDepthTakesTheFastConversionWhereItMay) {
+  auto triangleOf = [](float x0, float y0, float x1, float y1, float x2, float y2) {
+    setup::Triangle<0> t;
+    const float* none = nullptr;
+    const auto r = setup::triangle<0>({x0, y0, 0.25f, 1, none}, {x1, y1, 0.5f, 1, none}, {x2, y2, 0.75f, 1, none},
+                                      none, CullFace::None, FrontFace::CCW, 0, 0, 1024, 1024, t);
+    EXPECT_EQ(r, setup::Result::Kept);
+    return t;
+  };
+  const setup::Triangle<0> small = triangleOf(3.3f, 5.1f, 900.7f, 40.2f, 300.9f, 1000.4f);
+  EXPECT_TRUE(raster::EdgeSteps::of(small).below2p51);
+  // A triangle reaching far into the guard band (about 2^24 pixels): its edge functions over
+  // the framebuffer pass 2^51.
+  const setup::Triangle<0> huge = triangleOf(-16.0e6f, -16.0e6f, 16.0e6f, -16.0e6f, 0.0f, 16.0e6f);
+  EXPECT_FALSE(raster::EdgeSteps::of(huge).below2p51);
+  // QuadDepth reads the depth plane and 1 / area of LanePlanes.
+  raster::LanePlanes<0> planes{};
+  planes.invArea = raster::Lanes4::splat(small.invArea);
+  planes.z0 = raster::Lanes4::splat(small.z0);
+  planes.dz1 = raster::Lanes4::splat(small.dz1);
+  planes.dz2 = raster::Lanes4::splat(small.dz2);
+  const raster::EdgeSteps fast = raster::EdgeSteps::of(small);
+  raster::EdgeSteps exact = fast;
+  exact.below2p51 = false;
+  for (int qy = 0; qy < 1024; qy += 34)
+    for (int qx = 0; qx < 1024; qx += 30) {
+      int64_t e[3];
+      raster::edgesAt(small, qx, qy, e);
+      const raster::QuadDepth got = raster::QuadDepth::of(planes, e, fast), want = raster::QuadDepth::of(planes, e, exact);
+      for (int l = 0; l < 4; ++l) {
+        ASSERT_EQ(std::bit_cast<uint32_t>(got.l1[l]), std::bit_cast<uint32_t>(want.l1[l]));
+        ASSERT_EQ(std::bit_cast<uint32_t>(got.l2[l]), std::bit_cast<uint32_t>(want.l2[l]));
+        ASSERT_EQ(std::bit_cast<uint32_t>(got.z[l]), std::bit_cast<uint32_t>(want.z[l]));
+      }
+    }
 }
 
 }  // namespace

@@ -27,6 +27,19 @@ struct Lanes4 {
   static Lanes4 fromInt64(const int64_t x[4]) {
     return {_mm_setr_ps(float(x[0]), float(x[1]), float(x[2]), float(x[3]))};
   }
+  // Each lane's base + offset[l] as the nearest float, where every sum lies in [-2^51, 2^51):
+  // the same bits as fromInt64, two lanes to an instruction. The sum is exact as a double
+  // (added to the bits of 1.5 * 2^52, whose ulp is 1, and subtracted from it as a double),
+  // so cvtpd2ps rounds it once, as cvtsi2ss does. offset: 16-byte aligned.
+  static Lanes4 fromInt64Below2p51(int64_t base, const int64_t offset[4]) {
+    const __m128d magic = _mm_set1_pd(6755399441055744.0);  // 1.5 * 2^52
+    const __m128i b = _mm_set1_epi64x(base), m = _mm_castpd_si128(magic);
+    const __m128i lo = _mm_add_epi64(b, _mm_load_si128(reinterpret_cast<const __m128i*>(offset)));
+    const __m128i hi = _mm_add_epi64(b, _mm_load_si128(reinterpret_cast<const __m128i*>(offset + 2)));
+    const __m128d dlo = _mm_sub_pd(_mm_castsi128_pd(_mm_add_epi64(lo, m)), magic);
+    const __m128d dhi = _mm_sub_pd(_mm_castsi128_pd(_mm_add_epi64(hi, m)), magic);
+    return {_mm_movelh_ps(_mm_cvtpd_ps(dlo), _mm_cvtpd_ps(dhi))};
+  }
   void store(float* p) const { _mm_storeu_ps(p, v); }
 
   friend Lanes4 operator+(Lanes4 a, Lanes4 b) { return {_mm_add_ps(a.v, b.v)}; }
@@ -86,6 +99,9 @@ struct Lanes4 {
   static Lanes4 splat(float x) { return {{x, x, x, x}}; }
   static Lanes4 load(const float* p) { return {{p[0], p[1], p[2], p[3]}}; }
   static Lanes4 fromInt64(const int64_t x[4]) { return {{float(x[0]), float(x[1]), float(x[2]), float(x[3])}}; }
+  static Lanes4 fromInt64Below2p51(int64_t base, const int64_t offset[4]) {
+    return {{float(base + offset[0]), float(base + offset[1]), float(base + offset[2]), float(base + offset[3])}};
+  }
   void store(float* p) const {
     for (int l = 0; l < 4; ++l) p[l] = v[l];
   }

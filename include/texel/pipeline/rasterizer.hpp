@@ -14,6 +14,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "texel/pipeline/context.hpp"  // kTileSize
 #include "texel/pipeline/fragment.hpp"
 #include "texel/pipeline/framebuffer.hpp"
 #include "texel/pipeline/quad_lanes.hpp"
@@ -142,10 +143,23 @@ void writeLanes(T* const rows[2], const T v[4], unsigned lanes) {
     if (lanes & (1u << l)) rows[l >> 1][l & 1] = v[l];
 }
 
+// The edge functions at the centre of the pixel (x, y), exactly (integers).
+template <int N>
+void edgesAt(const setup::Triangle<N>& t, int x, int y, int64_t e[3]) {
+  const int64_t px = int64_t(x) * setup::kOne + setup::kHalf, py = int64_t(y) * setup::kOne + setup::kHalf;
+  for (int i = 0; i < 3; ++i) e[i] = t.A[size_t(i)] * px + t.B[size_t(i)] * py + t.C[size_t(i)];
+}
+
 // Each edge function's step over one pixel in x and in y, and each lane's offset from lane 2
-// (the quad's bottom-left pixel), for one triangle.
+// (the quad's bottom-left pixel), for one triangle; edges 1 and 2 also by lane (lanes1,
+// lanes2), for QuadDepth's conversion.
 struct EdgeSteps {
   int64_t stepX[3], stepY[3], laneOffset[4][3];
+  alignas(16) int64_t lanes1[4], lanes2[4];
+  // Whether edges 1 and 2 lie in [-2^51, 2^51) on every pixel that a quad of the triangle
+  // can reach (its box, two pixels wider on each side), so that Lanes4::fromInt64Below2p51
+  // takes them: true but for triangles of about 2^17 pixels or more, which the guard band allows.
+  bool below2p51;
 
   template <int N>
   static EdgeSteps of(const setup::Triangle<N>& t) {
@@ -155,16 +169,22 @@ struct EdgeSteps {
       s.stepY[i] = t.B[size_t(i)] * setup::kOne;
       for (int l = 0; l < 4; ++l) s.laneOffset[l][i] = s.stepX[i] * kLaneDX[l] + s.stepY[i] * kLaneDY[l];
     }
+    for (int l = 0; l < 4; ++l) {
+      s.lanes1[l] = s.laneOffset[l][1];
+      s.lanes2[l] = s.laneOffset[l][2];
+    }
+    // An edge function is linear, so its extremes over the box are at the box's corners.
+    constexpr int64_t kLimit = int64_t(1) << 51;
+    s.below2p51 = true;
+    for (const int x : {t.minX - 2, t.maxX + 2})
+      for (const int y : {t.minY - 2, t.maxY + 2}) {
+        int64_t e[3];
+        edgesAt(t, x, y, e);
+        s.below2p51 = s.below2p51 && e[1] > -kLimit && e[1] < kLimit && e[2] > -kLimit && e[2] < kLimit;
+      }
     return s;
   }
 };
-
-// The edge functions at the centre of the pixel (x, y), exactly (integers).
-template <int N>
-void edgesAt(const setup::Triangle<N>& t, int x, int y, int64_t e[3]) {
-  const int64_t px = int64_t(x) * setup::kOne + setup::kHalf, py = int64_t(y) * setup::kOne + setup::kHalf;
-  for (int i = 0; i < 3; ++i) e[i] = t.A[size_t(i)] * px + t.B[size_t(i)] * py + t.C[size_t(i)];
-}
 
 // The screen-space barycentrics l1, l2 of a quad's four lanes and their window depth, from
 // the edge functions e at lane 2.
@@ -173,14 +193,19 @@ struct QuadDepth {
 
   template <int N>
   static QuadDepth of(const LanePlanes<N>& planes, const int64_t e[3], const EdgeSteps& s) {
-    int64_t e1[4], e2[4];
-    for (int l = 0; l < 4; ++l) {
-      e1[l] = e[1] + s.laneOffset[l][1];
-      e2[l] = e[2] + s.laneOffset[l][2];
-    }
     QuadDepth d;
-    d.l1 = Lanes4::fromInt64(e1) * planes.invArea;
-    d.l2 = Lanes4::fromInt64(e2) * planes.invArea;
+    if (s.below2p51) {  // the common case: the same floats, converted two lanes at a time
+      d.l1 = Lanes4::fromInt64Below2p51(e[1], s.lanes1) * planes.invArea;
+      d.l2 = Lanes4::fromInt64Below2p51(e[2], s.lanes2) * planes.invArea;
+    } else {
+      int64_t e1[4], e2[4];
+      for (int l = 0; l < 4; ++l) {
+        e1[l] = e[1] + s.laneOffset[l][1];
+        e2[l] = e[2] + s.laneOffset[l][2];
+      }
+      d.l1 = Lanes4::fromInt64(e1) * planes.invArea;
+      d.l2 = Lanes4::fromInt64(e2) * planes.invArea;
+    }
     d.z = clamp01(planes.z0 + d.l1 * planes.dz1 + d.l2 * planes.dz2);  // within the depth range (NaN -> 0)
     return d;
   }
