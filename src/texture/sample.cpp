@@ -492,21 +492,76 @@ struct QuadLevels {
   float weight;
   bool blended;
 };
-[[gnu::always_inline]] inline QuadLevels quadLevels(const Texture& tex, const SamplerState& s, const vec2 c[4],
-                                                    float bias) {
+// The levels at lambda, clamped already (chooseMip's split, eq. 8.13).
+[[gnu::always_inline]] inline QuadLevels levelsAt(const Texture& tex, float lambda) {
   const int base = tex.baseLevel(), last = tex.lastLevel();
-  const TextureLevel& b = tex.levelInUse(base);
-  const vec2 size(float(b.width), float(b.height));
-  const vec2 dx = (c[1] - c[0]) * size, dy = (c[0] - c[2]) * size;
-  float lambda = log2Rho(s, std::max(dot(dx, dx), dot(dy, dy))) + s.lodBias + bias;
-  if (std::isnan(lambda)) lambda = 0.0f;  // chooseMip
-  lambda = std::clamp(lambda, s.minLod, s.maxLod);
   if (!(lambda > 0.0f)) return {base, 0.0f, false};  // the magnification filter, GL_LINEAR on the base level
   if (lambda >= float(last - base)) return {last, 0.0f, false};
   // 0 < lambda < 2^31: truncation is floor (no libm call; chooseMip's std::floor gives the same).
   const int whole = int(lambda);
   const float f = lambda - float(whole);
   return {base + whole, f, f != 0.0f};
+}
+
+[[gnu::always_inline]] inline QuadLevels quadLevels(const Texture& tex, const SamplerState& s, const vec2 c[4],
+                                                    float bias) {
+  const TextureLevel& b = tex.levelInUse(tex.baseLevel());
+  const vec2 size(float(b.width), float(b.height));
+  const vec2 dx = (c[1] - c[0]) * size, dy = (c[0] - c[2]) * size;
+  float lambda = log2Rho(s, std::max(dot(dx, dx), dot(dy, dy))) + s.lodBias + bias;
+  if (std::isnan(lambda)) lambda = 0.0f;  // chooseMip
+  return levelsAt(tex, std::clamp(lambda, s.minLod, s.maxLod));
+}
+
+// quadLevels of a pair's two quads (c[0..3] and c[4..7]), their lambdas computed side by side
+// on SSE lanes, operation for operation as quadLevels computes each (the same bits): the
+// derivatives' x in one register and y in another, rho^2 as std::max picks it, log2Rho's
+// fastlog2, the bias, the NaN and std::clamp (std::min(std::max(v, lo), hi)). Where a
+// rho^2 is not a positive normal float, or the sampler asks for the exact log2, quadLevels.
+[[gnu::always_inline]] inline void quadLevelsPair(const Texture& tex, const SamplerState& s, const vec2 c[8],
+                                                  float bias, QuadLevels m[2]) {
+#if defined(__SSE2__)
+  if (s.lodLog2 != LodLog2::Exact) {
+    const TextureLevel& b = tex.levelInUse(tex.baseLevel());
+    // One coordinate to a load: the shader has just stored them one by one, and a load that
+    // spans two stores waits for both to reach the cache rather than taking their data.
+    auto load2 = [&](int k) { return _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(&c[k].x))); };
+    const __m128 q0a = _mm_movelh_ps(load2(0), load2(1)), q0b = _mm_movelh_ps(load2(2), load2(3));  // quad 0
+    const __m128 q1a = _mm_movelh_ps(load2(4), load2(5)), q1b = _mm_movelh_ps(load2(6), load2(7));  // quad 1
+    const __m128 c02q0 = _mm_shuffle_ps(q0a, q0b, _MM_SHUFFLE(1, 0, 1, 0)), c02q1 = _mm_shuffle_ps(q1a, q1b, _MM_SHUFFLE(1, 0, 1, 0));
+    // Lanes: dPdx = c1 - c0 and dPdy = c0 - c2 of quad 0, then of quad 1.
+    const __m128 x = _mm_mul_ps(_mm_sub_ps(_mm_shuffle_ps(q0a, q1a, _MM_SHUFFLE(0, 2, 0, 2)),
+                                           _mm_shuffle_ps(c02q0, c02q1, _MM_SHUFFLE(2, 0, 2, 0))),
+                                _mm_set1_ps(float(b.width)));
+    const __m128 y = _mm_mul_ps(_mm_sub_ps(_mm_shuffle_ps(q0a, q1a, _MM_SHUFFLE(1, 3, 1, 3)),
+                                           _mm_shuffle_ps(c02q0, c02q1, _MM_SHUFFLE(3, 1, 3, 1))),
+                                _mm_set1_ps(float(b.height)));
+    const __m128 lengths2 = _mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y));  // dot(dx, dx), dot(dy, dy), ...
+    // Lanes 0, 1: std::max(dot(dx, dx), dot(dy, dy)) of each quad (dy > dx ? dy : dx).
+    const __m128 rho2 = _mm_max_ps(_mm_shuffle_ps(lengths2, lengths2, _MM_SHUFFLE(3, 1, 3, 1)),
+                                   _mm_shuffle_ps(lengths2, lengths2, _MM_SHUFFLE(2, 0, 2, 0)));
+    const __m128i bits = _mm_castps_si128(rho2);
+    const __m128i normal = _mm_and_si128(_mm_cmpgt_epi32(bits, _mm_set1_epi32(0x007fffff)),
+                                         _mm_cmplt_epi32(bits, _mm_set1_epi32(0x7f800000)));
+    if ((_mm_movemask_ps(_mm_castsi128_ps(normal)) & 3) == 3) {
+      const __m128 f = _mm_sub_ps(
+          _mm_castsi128_ps(_mm_or_si128(_mm_and_si128(bits, _mm_set1_epi32(0x7fffff)), _mm_set1_epi32(0x3f800000))),
+          _mm_set1_ps(1.0f));
+      const __m128 e = _mm_cvtepi32_ps(_mm_sub_epi32(_mm_srli_epi32(bits, 23), _mm_set1_epi32(127)));
+      __m128 lambda = _mm_mul_ps(_mm_set1_ps(0.5f), _mm_add_ps(e, f));
+      lambda = _mm_add_ps(_mm_add_ps(lambda, _mm_set1_ps(s.lodBias)), _mm_set1_ps(bias));
+      lambda = _mm_andnot_ps(_mm_cmpunord_ps(lambda, lambda), lambda);  // NaN -> 0
+      lambda = _mm_min_ps(_mm_set1_ps(s.maxLod), _mm_max_ps(_mm_set1_ps(s.minLod), lambda));
+      alignas(16) float l[4];
+      _mm_store_ps(l, lambda);
+      m[0] = levelsAt(tex, l[0]);
+      m[1] = levelsAt(tex, l[1]);
+      return;
+    }
+  }
+#endif
+  m[0] = quadLevels(tex, s, c, bias);
+  m[1] = quadLevels(tex, s, c + 4, bias);
 }
 
 // sampleQuad2D in the common case (commonTrilinear) at the levels m: both levels' footprints
@@ -602,7 +657,8 @@ void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8]
     sampleQuad2DGeneral(tex, s, c + 4, bias, (lanes >> 4) & 0xfu, out + 4);
     return;
   }
-  const QuadLevels m[2] = {quadLevels(tex, s, c, bias), quadLevels(tex, s, c + 4, bias)};
+  QuadLevels m[2];
+  quadLevelsPair(tex, s, c, bias, m);
   if (m[0].blended && m[1].blended) {
     const TextureLevel* l[4] = {&tex.levelInUse(m[0].level), &tex.levelInUse(m[0].level + 1),
                                 &tex.levelInUse(m[1].level), &tex.levelInUse(m[1].level + 1)};

@@ -82,7 +82,7 @@ struct PairMaker {
     vec2 o(uniform(-2.0f, 3.0f), uniform(-2.0f, 3.0f));
     float log2Size = 0.0f;  // of the footprint, in base-level texels
     int seamLevel = -1;
-    switch (integer(0, 5)) {
+    switch (integer(0, 6)) {
       case 0: log2Size = uniform(-4.0f, -0.05f); break;                           // magnified
       case 1: log2Size = uniform(0.05f, float(levels) - 0.05f); break;            // between two levels
       case 2: log2Size = uniform(float(levels) + 0.05f, float(levels) + 6); break;  // beyond the last level
@@ -100,6 +100,10 @@ struct PairMaker {
         log2Size = float(seamLevel) + uniform(0.05f, 0.95f);
         o.x = float(integer(-3, 3)) + 1.0f - 0.25f / float(std::max(1, w >> seamLevel));
         break;
+      case 6: {  // rho^2 that log2Rho's fastlog2 does not take: 0, subnormal, infinite, NaN
+        const float size = pick({0.0f, 1e-22f, 3e-21f, 1e20f, NAN});
+        return quadOf(o, vec2(size, 0), vec2(0, size * pick({1.0f, 0.0f})), c);
+      }
     }
     const float size = std::exp2(log2Size), angle = uniform(0.0f, 6.2831853f), ratio = uniform(0.1f, 1.0f);
     const vec2 dx = vec2(std::cos(angle), std::sin(angle)) * size;
