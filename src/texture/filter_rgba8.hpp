@@ -187,18 +187,26 @@ inline bool trilinearQuadCube(CubeLevelRgba8 lower, CubeLevelRgba8 upper, const 
   return false;  // the scalar loop in sample.cpp is the reference
 }
 
-// trilinearQuadCube for two quads at once: quad q (face[4q + k], s[4q + k], t[4q + k],
-// weight[4q + k] for its lane k; bits 4q .. 4q + 3 of `lanes`) on levels[2q] (lower) and
-// levels[2q + 1] (upper). out[4q + k] is exactly what trilinearQuadCube gives that lane, all
-// sixteen footprints in 512-bit registers (filter_rgba8_pair.cpp). Only with AVX-512; returns
-// false (nothing written) otherwise, or where trilinearQuadCube would for either quad.
-bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], const int face[8], const float s[8],
-                                 const float t[8], const float weight[8], unsigned lanes, vec4 out[8]);
+// One quad's four lanes on a cube map: each lane's face, face coordinates s, t and the upper
+// level's weight (arrays of four, each as the caller stored it: the kernel loads each array
+// whole, so that no load spans two of the caller's stores).
+struct CubeQuadLanes {
+  const int* face;
+  const float *s, *t, *weight;
+};
 
-inline bool trilinearQuadPairCube(const CubeLevelRgba8 levels[4], const int face[8], const float s[8],
-                                  const float t[8], const float weight[8], unsigned lanes, vec4 out[8]) {
+// trilinearQuadCube for two quads at once: quad q (quads[q]; bits 4q .. 4q + 3 of `lanes`)
+// on levels[2q] (lower) and levels[2q + 1] (upper). out[4q + k] is exactly what
+// trilinearQuadCube gives that lane, all sixteen footprints in 512-bit registers
+// (filter_rgba8_pair.cpp). Only with AVX-512; returns false (nothing written) otherwise, or
+// where trilinearQuadCube would for either quad.
+bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], const CubeQuadLanes quads[2], unsigned lanes,
+                                 vec4 out[8]);
+
+inline bool trilinearQuadPairCube(const CubeLevelRgba8 levels[4], const CubeQuadLanes quads[2], unsigned lanes,
+                                  vec4 out[8]) {
 #if defined(__x86_64__)
-  if (simd::active() == simd::Level::AVX512) return trilinearQuadPairCubeAvx512(levels, face, s, t, weight, lanes, out);
+  if (simd::active() == simd::Level::AVX512) return trilinearQuadPairCubeAvx512(levels, quads, lanes, out);
 #endif
   return false;
 }

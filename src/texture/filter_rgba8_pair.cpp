@@ -29,6 +29,13 @@ namespace {
   return _mm512_permutexvar_epi32(spread, _mm512_castsi128_si512(_mm_setr_epi32(v0, v1, v2, v3)));
 }
 
+// Quad 0's four values (v0) in lanes 0-7, twice, then quad 1's (v1) in lanes 8-15: each
+// 128-bit quarter loaded on its own.
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512 perLevelPair(const float v0[4], const float v1[4]) {
+  const __m512 quad0 = _mm512_insertf32x4(_mm512_castps128_ps512(_mm_loadu_ps(v0)), _mm_loadu_ps(v0), 1);
+  return _mm512_insertf32x4(_mm512_insertf32x4(quad0, _mm_loadu_ps(v1), 2), _mm_loadu_ps(v1), 3);
+}
+
 // Q15 lerps on 16-bit lanes, x + mulhrs(y - x, w) (filter_rgba8.hpp's lerpFixed).
 [[gnu::always_inline]] TEXEL_AVX512 inline __m512i lerpQ15(__m512i x, __m512i y, __m512i w) {
   return _mm512_add_epi16(x, _mm512_mulhrs_epi16(_mm512_sub_epi16(y, x), w));
@@ -214,12 +221,10 @@ TEXEL_AVX512 bool trilinearQuadPairAvx512(const LevelRgba8 levels[4], const floa
   return true;
 }
 
-TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], const int face[8], const float s[8],
-                                              const float t[8], const float weight[8], unsigned lanes, vec4 out[8]) {
+TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], const CubeQuadLanes quads[2],
+                                              unsigned lanes, vec4 out[8]) {
   // Each lane's face coordinate: lanes 4 m + k take quad (m / 2)'s lane k.
-  const __m512i laneIndex = _mm512_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3, 4, 5, 6, 7, 4, 5, 6, 7);
-  const __m512 s16 = _mm512_permutexvar_ps(laneIndex, _mm512_castps256_ps512(_mm256_loadu_ps(s)));
-  const __m512 t16 = _mm512_permutexvar_ps(laneIndex, _mm512_castps256_ps512(_mm256_loadu_ps(t)));
+  const __m512 s16 = perLevelPair(quads[0].s, quads[1].s), t16 = perLevelPair(quads[0].t, quads[1].t);
   const __m512i n = perLevel(levels[0].size, levels[1].size, levels[2].size, levels[3].size);
   const __m512 half = _mm512_set1_ps(0.5f);
   const __m512 x = _mm512_sub_ps(_mm512_mul_ps(s16, _mm512_cvtepi32_ps(n)), half);
@@ -238,8 +243,8 @@ TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], co
   if (outside & running) return false;
   // Texel (i, j) of a face is texel (face n + j) n + i of the level; inside the face, (i0, j)
   // and (i0 + 1, j) are neighbours in memory. Lanes that do not run read texels 0 and 1.
-  const __m512i faces = _mm512_permutexvar_epi32(laneIndex, _mm512_castsi256_si512(_mm256_loadu_si256(
-                                                                reinterpret_cast<const __m256i*>(face))));
+  const __m512i faces = _mm512_castps_si512(perLevelPair(reinterpret_cast<const float*>(quads[0].face),
+                                                        reinterpret_cast<const float*>(quads[1].face)));
   const __m512i row = _mm512_add_epi32(_mm512_mullo_epi32(faces, n), j0);
   const __m512i index00 = _mm512_maskz_mov_epi32(__mmask16(running), _mm512_add_epi32(_mm512_mullo_epi32(row, n), i0));
   const __m512i index01 = _mm512_maskz_mov_epi32(__mmask16(running), _mm512_add_epi32(index00, n));
@@ -250,7 +255,8 @@ TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], co
   gatherTexelPairs(baseLow, baseHigh, index00, index01, t00, t10, t01, t11);
   // Eq. 8.13's weights, each lane's own: q15Blend's low results are lanes 0, 1, 4, 5, its high
   // ones lanes 2, 3, 6, 7, each over its four channels.
-  const __m512 w = _mm512_castps256_ps512(_mm256_loadu_ps(weight));
+  const __m512 w = _mm512_insertf32x4(_mm512_castps128_ps512(_mm_loadu_ps(quads[0].weight)),
+                                      _mm_loadu_ps(quads[1].weight), 1);  // quad 0's lanes, then quad 1's
   const __m512 upperLow =
       _mm512_permutexvar_ps(_mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 4, 4, 4, 4, 5, 5, 5, 5), w);
   const __m512 upperHigh =
@@ -264,8 +270,7 @@ TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], co
 #else
 
 bool trilinearQuadPairAvx512(const LevelRgba8*, const float*, const vec2*, unsigned, vec4*) { return false; }
-bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8*, const int*, const float*, const float*, const float*, unsigned,
-                                 vec4*) {
+bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) {
   return false;
 }
 

@@ -785,12 +785,13 @@ CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const vec3 r[4], vec3 dx, ve
   };
   raster::maxOf(squaredLength(dx), squaredLength(dy)).store(f.rho2);
   f.positive = positive.bits();
-  const unsigned zBits = zMajor.bits(), yBits = yMajor.bits();
-  const unsigned xp = xPos.bits(), yp = yPos.bits(), zp = zPos.bits();
-  for (int k = 0; k < 4; ++k) {
-    const unsigned bit = 1u << k;
-    f.face[k] = zBits & bit ? (zp & bit ? 4 : 5) : yBits & bit ? (yp & bit ? 2 : 3) : (xp & bit ? 0 : 1);
-  }
+  // The face (table 8.19's order: +X -X +Y -Y +Z -Z), in one store: the kernels load the four
+  // at once, which a store of each would keep waiting.
+  auto face = [&](Mask4 major, Mask4 positiveSide, float first) {
+    return select(major, select(positiveSide, Lanes4::splat(first), Lanes4::splat(first + 1.0f)), Lanes4::splat(0.0f));
+  };
+  const Lanes4 xFace = select(xPos, zero, one);
+  (face(zMajor, zPos, 4.0f) + face(yMajor, yPos, 2.0f) + select(zMajor | yMajor, zero, xFace)).storeTruncated(f.face);
   return f;
 }
 
@@ -984,15 +985,9 @@ void sampleQuadPairCube(const TextureCube& tex, const SamplerState& s, const vec
                                               {l[1]->texels.data(), l[1]->width},
                                               {l[2]->texels.data(), l[2]->width},
                                               {l[3]->texels.data(), l[3]->width}};
-    int face[8];
-    float fs[8], ft[8];
-    for (int q = 0; q < 2; ++q)
-      for (int k = 0; k < 4; ++k) {
-        face[4 * q + k] = faces[q].face[k];
-        fs[4 * q + k] = faces[q].s[k];
-        ft[4 * q + k] = faces[q].t[k];
-      }
-    if (filter::trilinearQuadPairCube(levels, face, fs, ft, weight, lanes, out)) return;
+    const filter::CubeQuadLanes quads[2] = {{faces[0].face, faces[0].s, faces[0].t, weight},
+                                            {faces[1].face, faces[1].s, faces[1].t, weight + 4}};
+    if (filter::trilinearQuadPairCube(levels, quads, lanes, out)) return;
   }
   for (int q = 0; q < 2; ++q)
     if (quadLanes[q]) sampleQuadCubeFaces(tex, s, faces[q], bias, quadLanes[q], out + 4 * q);

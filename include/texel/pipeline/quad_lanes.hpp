@@ -41,6 +41,8 @@ struct Lanes4 {
     return {_mm_movelh_ps(_mm_cvtpd_ps(dlo), _mm_cvtpd_ps(dhi))};
   }
   void store(float* p) const { _mm_storeu_ps(p, v); }
+  // Each lane truncated to an int (as int(float), in its range), the four in one store.
+  void storeTruncated(int* p) const { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm_cvttps_epi32(v)); }
 
   friend Lanes4 operator+(Lanes4 a, Lanes4 b) { return {_mm_add_ps(a.v, b.v)}; }
   friend Lanes4 operator-(Lanes4 a, Lanes4 b) { return {_mm_sub_ps(a.v, b.v)}; }
@@ -104,6 +106,9 @@ struct Lanes4 {
   }
   void store(float* p) const {
     for (int l = 0; l < 4; ++l) p[l] = v[l];
+  }
+  void storeTruncated(int* p) const {
+    for (int l = 0; l < 4; ++l) p[l] = int(v[l]);
   }
 
   template <class Op>
