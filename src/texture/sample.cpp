@@ -742,13 +742,33 @@ struct CubeQuadFaces {
     return positive & (1u << k) ? log2Rho(state, rho2[k]) : 0.0f;
   }
 };
-CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const vec3 r[4], vec3 dx, vec3 dy) {
+// A quad's four directions across the lanes.
+Vec3x4 lanesOf(const vec3 r[4]) {
+  using raster::Lanes4;
+  return {Lanes4::load(std::array<float, 4>{r[0].x, r[1].x, r[2].x, r[3].x}.data()),
+          Lanes4::load(std::array<float, 4>{r[0].y, r[1].y, r[2].y, r[3].y}.data()),
+          Lanes4::load(std::array<float, 4>{r[0].z, r[1].z, r[2].z, r[3].z}.data())};
+}
+
+// The quad's derivatives (fragment.hpp's lanes: dPdx = r1 - r0, dPdy = r0 - r2), each in all four lanes.
+struct CubeQuadDerivatives {
+  Vec3x4 dx, dy;
+  static CubeQuadDerivatives of(const Vec3x4& r) {
+    auto d = [](raster::Lanes4 v) {
+      return std::pair{v.broadcast<1>() - v.broadcast<0>(), v.broadcast<0>() - v.broadcast<2>()};
+    };
+    const auto [xx, yx] = d(r.x);
+    const auto [xy, yy] = d(r.y);
+    const auto [xz, yz] = d(r.z);
+    return {{xx, xy, xz}, {yx, yy, yz}};
+  }
+};
+
+CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const Vec3x4& r) {
   using raster::Lanes4;
   using raster::Mask4;
   using raster::select;
-  const Lanes4 rx = Lanes4::load(std::array<float, 4>{r[0].x, r[1].x, r[2].x, r[3].x}.data());
-  const Lanes4 ry = Lanes4::load(std::array<float, 4>{r[0].y, r[1].y, r[2].y, r[3].y}.data());
-  const Lanes4 rz = Lanes4::load(std::array<float, 4>{r[0].z, r[1].z, r[2].z, r[3].z}.data());
+  const Lanes4 rx = r.x, ry = r.y, rz = r.z;
   const Lanes4 zero = Lanes4::splat(0.0f), one = Lanes4::splat(1.0f), minusOne = Lanes4::splat(-1.0f);
   const Lanes4 ax = abs(rx), ay = abs(ry), az = abs(rz);
   // selectFace: z major, else y, else x; the face's sign from that component (>= 0: positive).
@@ -777,13 +797,14 @@ CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const vec3 r[4], vec3 dx, ve
   (half * (tc * inv + one)).store(f.t);
   // cubeLambda: ds = (dsc |ma| - sc d|ma|) / (2 ma^2), likewise dt, scaled by the base size.
   const Lanes4 denominator = Lanes4::splat(2.0f) * ma * ma, n = Lanes4::splat(float(tex.size(tex.baseLevel())));
-  auto squaredLength = [&](vec3 d) {
-    const Lanes4 x = Lanes4::splat(d.x), y = Lanes4::splat(d.y), z = Lanes4::splat(d.z);
+  auto squaredLength = [&](const Vec3x4& d) {
+    const Lanes4 x = d.x, y = d.y, z = d.z;
     const Lanes4 dma = maSign * pick(x, y, z, 0), dsc = scSign * pick(x, y, z, 1), dtc = tcSign * pick(x, y, z, 2);
     const Lanes4 u = (dsc * ma - sc * dma) / denominator * n, v = (dtc * ma - tc * dma) / denominator * n;
     return u * u + v * v;
   };
-  raster::maxOf(squaredLength(dx), squaredLength(dy)).store(f.rho2);
+  const CubeQuadDerivatives d = CubeQuadDerivatives::of(r);
+  raster::maxOf(squaredLength(d.dx), squaredLength(d.dy)).store(f.rho2);
   f.positive = positive.bits();
   // The face (table 8.19's order: +X -X +Y -Y +Z -Z), in one store: the kernels load the four
   // at once, which a store of each would keep waiting.
@@ -951,29 +972,28 @@ bool cubeByKernels(const TextureCube& tex, const SamplerState& s) {
 // at a time, and what the lanes share (completeness, the decoder, the sampler) is settled once.
 // Inside a face, GL_TEXTURE_CUBE_MAP_SEAMLESS changes nothing; at its edges filterCubeLevel
 // follows it.
-void sampleQuadCube(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, unsigned lanes,
-                    vec4 out[4]) {
-  const vec3 dx = r[1] - r[0], dy = r[0] - r[2];
+void sampleQuadCube(const TextureCube& tex, const SamplerState& s, const Vec3x4& r, float bias,
+                    unsigned lanes, vec4 out[4]) {
   if (!cubeByKernels(tex, s)) {
+    const vec3 dx = r.lane(1) - r.lane(0), dy = r.lane(0) - r.lane(2);
     for (int k = 0; k < 4; ++k)
-      if (lanes & (1u << k)) out[k] = textureGrad(tex, s, r[k], dx, dy, bias);
+      if (lanes & (1u << k)) out[k] = textureGrad(tex, s, r.lane(k), dx, dy, bias);
     return;
   }
-  sampleQuadCubeFaces(tex, s, cubeQuadFaces(tex, r, dx, dy), bias, lanes, out);
+  sampleQuadCubeFaces(tex, s, cubeQuadFaces(tex, r), bias, lanes, out);
 }
 
 // Two quads (lanes 0-3 and 4-7): where both are the common case, each quad's lanes blending
 // one pair of levels, all sixteen footprints in one kernel (filter::trilinearQuadPairCube);
 // otherwise each quad as sampleQuadCube.
-void sampleQuadPairCube(const TextureCube& tex, const SamplerState& s, const vec3 r[8], float bias, unsigned lanes,
-                        vec4 out[8]) {
+void sampleQuadPairCube(const TextureCube& tex, const SamplerState& s, const Vec3x4 r[2], float bias,
+                        unsigned lanes, vec4 out[8]) {
   if (!cubeByKernels(tex, s)) {
-    sampleQuadCube(tex, s, r, bias, lanes & 0xfu, out);
-    sampleQuadCube(tex, s, r + 4, bias, (lanes >> 4) & 0xfu, out + 4);
+    sampleQuadCube(tex, s, r[0], bias, lanes & 0xfu, out);
+    sampleQuadCube(tex, s, r[1], bias, (lanes >> 4) & 0xfu, out + 4);
     return;
   }
-  const CubeQuadFaces faces[2] = {cubeQuadFaces(tex, r, r[1] - r[0], r[0] - r[2]),
-                                  cubeQuadFaces(tex, r + 4, r[5] - r[4], r[4] - r[6])};
+  const CubeQuadFaces faces[2] = {cubeQuadFaces(tex, r[0]), cubeQuadFaces(tex, r[1])};
   const unsigned quadLanes[2] = {lanes & 0xfu, (lanes >> 4) & 0xfu};
   int level[2];
   float weight[8];
@@ -1040,10 +1060,19 @@ void textureQuadPair(const Texture2D& tex, const SamplerState& s, const vec2 c[8
 }
 void textureQuad(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, vec4 out[4],
                  unsigned lanes) {
-  sampleQuadCube(tex, s, r, bias, lanes & 0xfu, out);
+  sampleQuadCube(tex, s, lanesOf(r), bias, lanes & 0xfu, out);
 }
 void textureQuadPair(const TextureCube& tex, const SamplerState& s, const vec3 r[8], float bias, vec4 out[8],
                      unsigned lanes) {
+  const Vec3x4 quads[2] = {lanesOf(r), lanesOf(r + 4)};
+  sampleQuadPairCube(tex, s, quads, bias, lanes & 0xffu, out);
+}
+void textureQuad(const TextureCube& tex, const SamplerState& s, const Vec3x4& r, float bias, vec4 out[4],
+                 unsigned lanes) {
+  sampleQuadCube(tex, s, r, bias, lanes & 0xfu, out);
+}
+void textureQuadPair(const TextureCube& tex, const SamplerState& s, const Vec3x4 r[2], float bias,
+                     vec4 out[8], unsigned lanes) {
   sampleQuadPairCube(tex, s, r, bias, lanes & 0xffu, out);
 }
 vec4 textureGrad(const Texture3D& tex, const SamplerState& s, vec3 c, vec3 dx, vec3 dy, float bias) {

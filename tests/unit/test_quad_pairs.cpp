@@ -276,7 +276,7 @@ TEST(QuadPairs, EverySamplerAndFormatGivesTwoQuads) {
 }
 
 // The same for cube maps (textureQuadPair on a TextureCube; the AVX-512 kernel
-// trilinearQuadPairCube): quads of directions all round the cube, footprints from well
+// trilinearQuadPairCube), with the directions given lane by lane or across the lanes: quads of directions all round the cube, footprints from well
 // inside a face to across its edges and corners (the per-footprint path), lambda from
 // magnified to beyond the last level, GL_TEXTURE_CUBE_MAP_SEAMLESS on and off.
 TextureCube noiseCube(int size, unsigned seed, InternalFormat format = InternalFormat::RGBA8) {
@@ -302,14 +302,23 @@ void checkCubePair(const TextureCube& cube, const SamplerState& s, const vec3 r[
   quads(r, reference);
   for (simd::Level level : simdLevels()) {
     simd::setLevel(level);
-    vec4 quad[8], pair[8];
-    std::fill(quad, quad + 8, kSentinel);
-    std::fill(pair, pair + 8, kSentinel);
+    vec4 quad[8], pair[8], quadLanes[8], pairLanes[8];  // the last two: the directions across the lanes
+    for (vec4* out : {quad, pair, quadLanes, pairLanes}) std::fill(out, out + 8, kSentinel);
     quads(r, quad);
     textureQuadPair(cube, s, r, bias, pair, lanes);
+    Vec3x4 across[2];
+    for (int q = 0; q < 2; ++q) {
+      float x[4], y[4], z[4];
+      for (int k = 0; k < 4; ++k) x[k] = r[4 * q + k].x, y[k] = r[4 * q + k].y, z[k] = r[4 * q + k].z;
+      across[q] = {raster::Lanes4::load(x), raster::Lanes4::load(y), raster::Lanes4::load(z)};
+      textureQuad(cube, s, across[q], bias, quadLanes + 4 * q, lanes >> (4 * q) & 0xfu);
+    }
+    textureQuadPair(cube, s, across, bias, pairLanes, lanes);
     for (int l = 0; l < 8; ++l) {
       const vec4& want = lanes >> l & 1u ? quad[l] : kSentinel;
-      if ((!sameBits(pair[l], want) || !sameBits(quad[l], reference[l])) && ++failures <= 8)
+      if ((!sameBits(pair[l], want) || !sameBits(quad[l], reference[l]) || !sameBits(quadLanes[l], want) ||
+           !sameBits(pairLanes[l], want)) &&
+          ++failures <= 8)
         ADD_FAILURE() << "cube " << cube.size(0) << ", seamless " << s.cubeMapSeamless << ", " << simd::name(level)
                       << ", lanes 0x" << std::hex << lanes << std::dec << ", bias " << bias << ", lane " << l
                       << ": want " << want.x << " " << want.y << " " << want.z << " " << want.w << ", got "

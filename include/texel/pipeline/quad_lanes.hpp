@@ -41,6 +41,9 @@ struct Lanes4 {
     return {_mm_movelh_ps(_mm_cvtpd_ps(dlo), _mm_cvtpd_ps(dhi))};
   }
   void store(float* p) const { _mm_storeu_ps(p, v); }
+  // Lane L's value in all four lanes.
+  template <int L>
+  Lanes4 broadcast() const { return {_mm_shuffle_ps(v, v, _MM_SHUFFLE(L, L, L, L))}; }
   // Each lane truncated to an int (as int(float), in its range), the four in one store.
   void storeTruncated(int* p) const { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm_cvttps_epi32(v)); }
 
@@ -110,6 +113,8 @@ struct Lanes4 {
   void storeTruncated(int* p) const {
     for (int l = 0; l < 4; ++l) p[l] = int(v[l]);
   }
+  template <int L>
+  Lanes4 broadcast() const { return splat(v[L]); }
 
   template <class Op>
   static Lanes4 zip(Lanes4 a, Lanes4 b, Op op) {

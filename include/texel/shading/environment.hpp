@@ -37,22 +37,16 @@ struct ReflectionMap {
     return vec4(vec3(c), 1.0f);
   }
   // The quad form: R of all four lanes at once (lane_vec.hpp, glm's operations in glm's order).
-  // The world-space reflection vector R of each lane of a quad, four lanes at once.
-  static void reflected(const Uniforms& u, const QuadFragment<Varyings>& q, vec3 r[4]) {
+  static Vec3x4 reflected(const Uniforms& u, const QuadFragment<Varyings>& q) {
     const Vec3x4 I = normalize(q.inQuad(&Varyings::posEye)), N = normalize(q.inQuad(&Varyings::normalEye));
-    const Vec3x4 R = u.invViewRotation * reflect(I, N);
-    for (int l = 0; l < 4; ++l) r[l] = R.lane(l);
+    return u.invViewRotation * reflect(I, N);
   }
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
-    vec3 r[4];
-    reflected(u, q, r);
-    textureQuad(*u.environment, u.sampler, r, 0.0f, color, q.lanes);
+    textureQuad(*u.environment, u.sampler, reflected(u, q), 0.0f, color, q.lanes);
     q.forEachLane([&](int l) { color[l] = vec4(vec3(color[l]), 1.0f); });
   }
   static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
-    vec3 r[8];
-    reflected(u, p.quad[0], r);
-    reflected(u, p.quad[1], r + 4);
+    const Vec3x4 r[2] = {reflected(u, p.quad[0]), reflected(u, p.quad[1])};
     textureQuadPair(*u.environment, u.sampler, r, 0.0f, color, p.lanes());
     p.forEachLane([&](int l) { color[l] = vec4(vec3(color[l]), 1.0f); });
   }

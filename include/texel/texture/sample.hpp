@@ -24,6 +24,7 @@
 #include <type_traits>
 
 #include "texel/pipeline/fragment.hpp"
+#include "texel/pipeline/lane_vec.hpp"
 #include "texel/texture/sampler.hpp"
 #include "texel/texture/texture.hpp"
 
@@ -87,6 +88,13 @@ void textureQuadPair(const TextureCube& tex, const SamplerState& s, const vec3 r
 // bit for bit (each lane its own lambda, from its own direction).
 void textureQuad(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, vec4 out[4],
                  unsigned lanes = 0xfu);
+// The same with the directions across the lanes, as a quad form computes them (lane_vec.hpp):
+// lane k's direction is r.lane(k) (quad q's of a pair: r[q].lane(k)), the same bits as the
+// overloads above, without the directions' trip through memory one lane at a time.
+void textureQuad(const TextureCube& tex, const SamplerState& s, const Vec3x4& r, float bias, vec4 out[4],
+                 unsigned lanes = 0xfu);
+void textureQuadPair(const TextureCube& tex, const SamplerState& s, const Vec3x4 r[2], float bias,
+                     vec4 out[8], unsigned lanes = 0xffu);
 
 namespace detail {
 
