@@ -162,7 +162,7 @@ void BM_Sample2D(benchmark::State& state) {
 BENCHMARK(BM_Sample2D)->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1, 2, 3}});
 
 // Trilinear RGBA8 quads by wrap mode, on a 256 x 256 texture and on a 250 x 250 one (sides
-// that are not powers of two).
+// that are not powers of two), one quad at a time or two (arg 2: textureQuadPair).
 void BM_Sample2DWrap(benchmark::State& state) {
   const Wrap wraps[] = {Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat, Wrap::ClampToBorder};
   const char* const names[] = {"repeat", "clamp-to-edge", "mirrored-repeat", "clamp-to-border"};
@@ -173,10 +173,11 @@ void BM_Sample2DWrap(benchmark::State& state) {
   // Inside [0, 1] mostly, so that clamping wraps rarely, as on a model's UV atlas.
   lookUpQuads(state, tex, s, vec2(0.011f, 0.004f), vec2(-0.002f, 0.017f), [](int q) {
     return vec2(std::fmod(float(q) * 0.0137f, 0.97f), std::fmod(float(q) * 0.0071f, 0.97f));
-  });
-  state.SetLabel(std::string(names[state.range(0)]) + " " + std::to_string(size) + "^2 " + simd::name(simd::active()));
+  }, state.range(2) != 0);
+  state.SetLabel(std::string(names[state.range(0)]) + " " + std::to_string(size) + "^2 " +
+                 (state.range(2) ? "pairs " : "quads ") + simd::name(simd::active()));
 }
-BENCHMARK(BM_Sample2DWrap)->ArgsProduct({{0, 1, 2, 3}, {0, 1}});
+BENCHMARK(BM_Sample2DWrap)->ArgsProduct({{0, 1, 2, 3}, {0, 1}, {0, 1}});
 
 // Trilinear RGBA8 quads of BM_Sample2D's plane one at a time (arg 0) and two at a time (arg 1,
 // textureQuadPair: both quads' sixteen footprints in one AVX-512 kernel).

@@ -85,8 +85,7 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) void bilinearQuadRgba8Avx51
 // remainder of GL_REPEAT on a side that is not a power of two, and of GL_MIRRORED_REPEAT,
 // divides in float: for |i| <= 2^22, i is exact and floor(i * fl(1 / n)) is the quotient, or
 // one off where the two roundings (2^-24 each) carry the product onto or off an integer; one
-// step each way makes the remainder exact.
-constexpr float kRemainderRange = 4194304.0f;  // 2^22
+// step each way makes the remainder exact (kRemainderRange, filter_rgba8.hpp).
 
 // i mod n in [0, n), n > 0 (invN = 1 / n), for |i| <= 2^22.
 [[gnu::always_inline]] __attribute__((target("avx2"))) inline __m128i remainder4(__m128i i, __m128i n, __m128 invN) {
@@ -116,11 +115,6 @@ struct WrapAxis8 {  // lanes 0-3 on the lower level, 4-7 on the upper
   __m256i n, last, period;
   __m256 inverse;
 };
-
-// Whether wrapping sides that are all powers of two (pow2) or not in `mode` takes a remainder.
-inline bool takesRemainder(Wrap mode, bool pow2) {
-  return mode == Wrap::MirroredRepeat || (mode == Wrap::Repeat && !pow2);
-}
 
 [[gnu::always_inline]] __attribute__((target("avx2"))) inline WrapAxis4 wrapAxis4(Wrap mode, int n) {
   WrapAxis4 a{mode, takesRemainder(mode, isPow2(n)), _mm_set1_epi32(n), _mm_set1_epi32(n - 1), _mm_setzero_si128(),

@@ -80,6 +80,15 @@ struct QuadWrap {
   uint64_t border;
 };
 inline bool isPow2(int n) { return (n & (n - 1)) == 0; }
+
+// Whether wrapping sides that are all powers of two (pow2) or not in `mode` takes a remainder.
+inline bool takesRemainder(Wrap mode, bool pow2) {
+  return mode == Wrap::MirroredRepeat || (mode == Wrap::Repeat && !pow2);
+}
+// The kernels' range of texel coordinates where wrapping takes a remainder, |i| <= 2^22: i is
+// exact in float and floor(i * fl(1 / n)) is the quotient, or one off where the two roundings
+// carry the product onto or off an integer, which one step each way corrects.
+inline constexpr float kRemainderRange = 4194304.0f;  // 2^22
 inline QuadWrap quadWrap(Wrap s, Wrap t, bool pow2, vec4 borderColor) {
   const bool border = s == Wrap::ClampToBorder || t == Wrap::ClampToBorder;
   return {s, t, s == Wrap::Repeat && t == Wrap::Repeat && pow2, border ? borderQ15(borderColor) : 0};
@@ -144,17 +153,23 @@ inline bool trilinearQuad(LevelRgba8 lower, LevelRgba8 upper, const QuadWrap& wr
 // quad q (lanes c[4q .. 4q + 3], bits 4q .. 4q + 3 of `lanes`) on levels[2q] (lower) and
 // levels[2q + 1] (upper), blended with weight[q]. out[4q + k] is exactly what
 // trilinearQuad(levels[2q], levels[2q + 1], wrap, weight[q], c + 4q, ...) gives lane k, all
-// sixteen footprints in 512-bit registers (filter_rgba8_pair.cpp). Only for GL_REPEAT on
-// levels whose sides are powers of two, and only with AVX-512; returns false (nothing
-// written) otherwise, or where trilinearQuad would return false for either quad.
+// sixteen footprints in 512-bit registers (filter_rgba8_pair.cpp). In every wrap mode but
+// GL_CLAMP_TO_BORDER (GL_REPEAT on levels whose sides are powers of two, the common case, in a
+// kernel of its own), and only with AVX-512; returns false (nothing written) otherwise, or
+// where trilinearQuad would return false for either quad.
 bool trilinearQuadPairAvx512(const LevelRgba8 levels[4], const float weight[2], const vec2 c[8], unsigned lanes,
                              vec4 out[8]);
+bool trilinearQuadPairWrapAvx512(const LevelRgba8 levels[4], Wrap s, Wrap t, const float weight[2], const vec2 c[8],
+                                 unsigned lanes, vec4 out[8]);
 
 inline bool trilinearQuadPair(const LevelRgba8 levels[4], const QuadWrap& wrap, const float weight[2],
                               const vec2 c[8], unsigned lanes, vec4 out[8]) {
 #if defined(__x86_64__)
-  if (wrap.repeatPow2 && simd::active() == simd::Level::AVX512)
-    return trilinearQuadPairAvx512(levels, weight, c, lanes, out);
+  if (simd::active() == simd::Level::AVX512) {
+    if (wrap.repeatPow2) return trilinearQuadPairAvx512(levels, weight, c, lanes, out);
+    if (wrap.s != Wrap::ClampToBorder && wrap.t != Wrap::ClampToBorder)
+      return trilinearQuadPairWrapAvx512(levels, wrap.s, wrap.t, weight, c, lanes, out);
+  }
 #endif
   return false;
 }

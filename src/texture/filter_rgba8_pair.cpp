@@ -7,6 +7,8 @@
 // -ffp-contract=off, like filter_rgba8.cpp, so that no multiply-add is fused.
 #include "filter_rgba8.hpp"
 
+#include <bit>
+
 #if defined(__x86_64__)
 // GCC 12's AVX-512 headers start many intrinsics from _mm512_undefined_*, which its
 // uninitialized-use warnings flag wherever they are inlined: off for this file.
@@ -165,42 +167,110 @@ inline unsigned runningLanes(unsigned lanes) {
                           a);
 }
 
-// floorToInt's range, |x| < 2^30 (false for NaN), of x and y on every lane in `running`.
-[[gnu::always_inline]] TEXEL_AVX512 inline bool inRange(__m512 x, __m512 y, unsigned running) {
-  const __m512 range = _mm512_set1_ps(1073741824.0f);
+// |x|, |y| < limit (false for NaN) on every lane in `running`: floorToInt's range, 2^30, or
+// the remainders', kRemainderRange.
+[[gnu::always_inline]] TEXEL_AVX512 inline bool inRange(__m512 x, __m512 y, unsigned running, float limit) {
+  const __m512 range = _mm512_set1_ps(limit);
   const unsigned inside = _mm512_cmp_ps_mask(_mm512_abs_ps(x), range, _CMP_LT_OQ) &
                           _mm512_cmp_ps_mask(_mm512_abs_ps(y), range, _CMP_LT_OQ);
   return (inside & running) == running;
 }
 
-}  // namespace
 
-TEXEL_AVX512 bool trilinearQuadPairAvx512(const LevelRgba8 levels[4], const float weight[2], const vec2 c[8],
-                                          unsigned lanes, vec4 out[8]) {
+// One axis of the sixteen lanes, each on its own level: table 8.20's wrap in `mode` (every
+// mode but GL_CLAMP_TO_BORDER), as filter_rgba8.cpp's wrapTexels computes it lane by lane.
+struct WrapAxis16 {
+  Wrap mode;
+  bool remainder;            // takesRemainder: GL_MIRRORED_REPEAT, or GL_REPEAT on a side not a power of two
+  __m512i n, last, period;   // n, n - 1, 2 n
+  __m512 inverse;            // 1 / n, or 1 / (2 n) for GL_MIRRORED_REPEAT
+};
+[[gnu::always_inline]] TEXEL_AVX512 inline WrapAxis16 wrapAxis16(Wrap mode, const int side[4]) {
+  const bool pow2 = isPow2(side[0]) && isPow2(side[1]) && isPow2(side[2]) && isPow2(side[3]);
+  const __m512i n = perLevel(side[0], side[1], side[2], side[3]);
+  WrapAxis16 a{mode, takesRemainder(mode, pow2), n, _mm512_sub_epi32(n, _mm512_set1_epi32(1)), _mm512_add_epi32(n, n),
+               _mm512_setzero_ps()};
+  if (a.remainder) {
+    const float k = mode == Wrap::MirroredRepeat ? 2.0f : 1.0f;
+    a.inverse = _mm512_castsi512_ps(perLevel(
+        std::bit_cast<int>(1.0f / (k * float(side[0]))), std::bit_cast<int>(1.0f / (k * float(side[1]))),
+        std::bit_cast<int>(1.0f / (k * float(side[2]))), std::bit_cast<int>(1.0f / (k * float(side[3])))));
+  }
+  return a;
+}
+
+// i mod n in [0, n), n > 0 (invN = 1 / n), for |i| <= 2^22 (filter_rgba8.cpp's remainder4).
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512i remainder16(__m512i i, __m512i n, __m512 invN) {
+  const __m512 quotient = _mm512_roundscale_ps(_mm512_mul_ps(_mm512_cvtepi32_ps(i), invN), _MM_FROUND_TO_NEG_INF);
+  __m512i m = _mm512_sub_epi32(i, _mm512_mullo_epi32(_mm512_cvttps_epi32(quotient), n));
+  m = _mm512_mask_add_epi32(m, _mm512_cmpgt_epi32_mask(_mm512_setzero_si512(), m), m, n);  // m < 0: + n
+  return _mm512_mask_sub_epi32(m, _mm512_cmpge_epi32_mask(m, n), m, n);                     // m >= n: - n
+}
+
+// wrapTexel(a.mode, i, n) on every lane.
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512i wrapTexels(const WrapAxis16& a, __m512i i) {
+  switch (a.mode) {
+    case Wrap::Repeat: return a.remainder ? remainder16(i, a.n, a.inverse) : _mm512_and_si512(i, a.last);
+    case Wrap::MirroredRepeat: {  // m = i mod 2n; m < n ? m : 2n - 1 - m
+      const __m512i m = remainder16(i, a.period, a.inverse);
+      const __m512i mirrored = _mm512_sub_epi32(_mm512_sub_epi32(a.period, _mm512_set1_epi32(1)), m);
+      return _mm512_mask_blend_epi32(_mm512_cmpgt_epi32_mask(m, a.last), m, mirrored);
+    }
+    case Wrap::MirrorClampToEdge:  // min(i < 0 ? -(1 + i) : i, n - 1), and -(1 + i) is ~i
+      return _mm512_min_epi32(_mm512_xor_si512(i, _mm512_srai_epi32(i, 31)), a.last);
+    default:  // GL_CLAMP_TO_EDGE: clamp(i, 0, n - 1)
+      return _mm512_min_epi32(_mm512_max_epi32(i, _mm512_setzero_si512()), a.last);
+  }
+}
+
+// The pair's sixteen footprints filtered and blended: GL_REPEAT on sides that are powers of
+// two (RepeatPow2: masks and shifts), or in the modes s and t (WrapAxis16; not
+// GL_CLAMP_TO_BORDER).
+template <bool RepeatPow2>
+[[gnu::always_inline]] TEXEL_AVX512 inline bool trilinearPair(const LevelRgba8 levels[4], Wrap s, Wrap t,
+                                                              const float weight[2], const vec2 c[8], unsigned lanes,
+                                                              vec4 out[8]) {
   // Each lane's coordinate: lanes 4 m + k take quad (m / 2)'s c[k].
   const __m512 xy = _mm512_loadu_ps(&c[0].x);  // x0 y0 x1 y1 ... x7 y7
   const __m512i xIndex = _mm512_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6, 8, 10, 12, 14, 8, 10, 12, 14);
   const __m512 cx = _mm512_permutexvar_ps(xIndex, xy);
   const __m512 cy = _mm512_permutexvar_ps(_mm512_add_epi32(xIndex, _mm512_set1_epi32(1)), xy);
-  const __m512i width = perLevel(levels[0].width, levels[1].width, levels[2].width, levels[3].width);
-  const __m512i height = perLevel(levels[0].height, levels[1].height, levels[2].height, levels[3].height);
+  const int widths[4] = {levels[0].width, levels[1].width, levels[2].width, levels[3].width};
+  const int heights[4] = {levels[0].height, levels[1].height, levels[2].height, levels[3].height};
+  const __m512i width = perLevel(widths[0], widths[1], widths[2], widths[3]);
+  const __m512i height = perLevel(heights[0], heights[1], heights[2], heights[3]);
   const __m512 half = _mm512_set1_ps(0.5f);
-  const __m512 x = _mm512_sub_ps(_mm512_mul_ps(cx, _mm512_cvtepi32_ps(width)), half);
-  const __m512 y = _mm512_sub_ps(_mm512_mul_ps(cy, _mm512_cvtepi32_ps(height)), half);
-  if (!inRange(x, y, runningLanes(lanes))) return false;
-  // (A lane that does not run may hold any index: the wrap's masks make it a texel.)
+  __m512 x = _mm512_sub_ps(_mm512_mul_ps(cx, _mm512_cvtepi32_ps(width)), half);
+  __m512 y = _mm512_sub_ps(_mm512_mul_ps(cy, _mm512_cvtepi32_ps(height)), half);
+  const unsigned running = runningLanes(lanes);
+  __m512i ia, ib, ja, jb, ra, rb;
   __m512i i0, j0;
   __m512 a, b;
-  floorAndFraction(x, i0, a);
-  floorAndFraction(y, j0, b);
-  // GL_REPEAT on sides that are powers of two: a mask (table 8.20); rows by a shift.
   const __m512i ones = _mm512_set1_epi32(1);
-  const __m512i lastX = _mm512_sub_epi32(width, ones), lastY = _mm512_sub_epi32(height, ones);
-  const __m512i ia = _mm512_and_si512(i0, lastX), ib = _mm512_and_si512(_mm512_add_epi32(i0, ones), lastX);
-  const __m512i ja = _mm512_and_si512(j0, lastY), jb = _mm512_and_si512(_mm512_add_epi32(j0, ones), lastY);
-  const __m512i shift = perLevel(__builtin_ctz(unsigned(levels[0].width)), __builtin_ctz(unsigned(levels[1].width)),
-                                 __builtin_ctz(unsigned(levels[2].width)), __builtin_ctz(unsigned(levels[3].width)));
-  const __m512i ra = _mm512_sllv_epi32(ja, shift), rb = _mm512_sllv_epi32(jb, shift);
+  if constexpr (RepeatPow2) {
+    if (!inRange(x, y, running, 1073741824.0f)) return false;
+    // (A lane that does not run may hold any index: the wrap's masks make it a texel.)
+    floorAndFraction(x, i0, a);
+    floorAndFraction(y, j0, b);
+    // GL_REPEAT on sides that are powers of two: a mask (table 8.20); rows by a shift.
+    const __m512i lastX = _mm512_sub_epi32(width, ones), lastY = _mm512_sub_epi32(height, ones);
+    ia = _mm512_and_si512(i0, lastX), ib = _mm512_and_si512(_mm512_add_epi32(i0, ones), lastX);
+    ja = _mm512_and_si512(j0, lastY), jb = _mm512_and_si512(_mm512_add_epi32(j0, ones), lastY);
+    const __m512i shift = perLevel(__builtin_ctz(unsigned(widths[0])), __builtin_ctz(unsigned(widths[1])),
+                                   __builtin_ctz(unsigned(widths[2])), __builtin_ctz(unsigned(widths[3])));
+    ra = _mm512_sllv_epi32(ja, shift), rb = _mm512_sllv_epi32(jb, shift);
+  } else {
+    const WrapAxis16 wrapX = wrapAxis16(s, widths), wrapY = wrapAxis16(t, heights);
+    if (!inRange(x, y, running, wrapX.remainder || wrapY.remainder ? kRemainderRange : 1073741824.0f)) return false;
+    // The lanes that do not run at 0, so that every wrapped index is a texel.
+    x = _mm512_maskz_mov_ps(__mmask16(running), x);
+    y = _mm512_maskz_mov_ps(__mmask16(running), y);
+    floorAndFraction(x, i0, a);
+    floorAndFraction(y, j0, b);
+    ia = wrapTexels(wrapX, i0), ib = wrapTexels(wrapX, _mm512_add_epi32(i0, ones));
+    ja = wrapTexels(wrapY, j0), jb = wrapTexels(wrapY, _mm512_add_epi32(j0, ones));
+    ra = _mm512_mullo_epi32(ja, width), rb = _mm512_mullo_epi32(jb, width);
+  }
   const uint32_t* const texels[4] = {levels[0].texels, levels[1].texels, levels[2].texels, levels[3].texels};
   __m512i baseLow, baseHigh;
   levelBases(texels, baseLow, baseHigh);
@@ -221,6 +291,17 @@ TEXEL_AVX512 bool trilinearQuadPairAvx512(const LevelRgba8 levels[4], const floa
   return true;
 }
 
+}  // namespace
+
+TEXEL_AVX512 bool trilinearQuadPairAvx512(const LevelRgba8 levels[4], const float weight[2], const vec2 c[8],
+                                          unsigned lanes, vec4 out[8]) {
+  return trilinearPair<true>(levels, Wrap::Repeat, Wrap::Repeat, weight, c, lanes, out);
+}
+TEXEL_AVX512 bool trilinearQuadPairWrapAvx512(const LevelRgba8 levels[4], Wrap s, Wrap t, const float weight[2],
+                                              const vec2 c[8], unsigned lanes, vec4 out[8]) {
+  return trilinearPair<false>(levels, s, t, weight, c, lanes, out);
+}
+
 TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], const CubeQuadLanes quads[2],
                                               unsigned lanes, vec4 out[8]) {
   // Each lane's face coordinate: lanes 4 m + k take quad (m / 2)'s lane k.
@@ -230,7 +311,7 @@ TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], co
   const __m512 x = _mm512_sub_ps(_mm512_mul_ps(s16, _mm512_cvtepi32_ps(n)), half);
   const __m512 y = _mm512_sub_ps(_mm512_mul_ps(t16, _mm512_cvtepi32_ps(n)), half);
   const unsigned running = runningLanes(lanes);
-  if (!inRange(x, y, running)) return false;
+  if (!inRange(x, y, running, 1073741824.0f)) return false;
   __m512i i0, j0;
   __m512 a, b;
   floorAndFraction(x, i0, a);
@@ -270,6 +351,9 @@ TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], co
 #else
 
 bool trilinearQuadPairAvx512(const LevelRgba8*, const float*, const vec2*, unsigned, vec4*) { return false; }
+bool trilinearQuadPairWrapAvx512(const LevelRgba8*, Wrap, Wrap, const float*, const vec2*, unsigned, vec4*) {
+  return false;
+}
 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) {
   return false;
 }

@@ -6,7 +6,7 @@
 // it. So bit-exactness is the standard here, not a tolerance: every float is compared by its
 // bits (memcmp), every picture's colour and depth bit for bit.
 //   - the sampler: textureQuadPair against two textureQuad calls on every SIMD level (the
-//     kernel exists on AVX-512 only; the other levels take the fallback, and all agree), over
+//     kernels exist on AVX-512 only; the other levels take the fallback, and all agree), over
 //     every kind of footprint, texture, wrap mode, filter and lane mask;
 //   - the rasterizer: a shader with a pair form against its quad form and its per-lane form,
 //     forward and with hidden surfaces removed (where quads of different triangles pair up);
@@ -82,7 +82,7 @@ struct PairMaker {
     vec2 o(uniform(-2.0f, 3.0f), uniform(-2.0f, 3.0f));
     float log2Size = 0.0f;  // of the footprint, in base-level texels
     int seamLevel = -1;
-    switch (integer(0, 6)) {
+    switch (integer(0, 7)) {
       case 0: log2Size = uniform(-4.0f, -0.05f); break;                           // magnified
       case 1: log2Size = uniform(0.05f, float(levels) - 0.05f); break;            // between two levels
       case 2: log2Size = uniform(float(levels) + 0.05f, float(levels) + 6); break;  // beyond the last level
@@ -99,6 +99,10 @@ struct PairMaker {
         seamLevel = integer(0, std::max(0, levels - 1));
         log2Size = float(seamLevel) + uniform(0.05f, 0.95f);
         o.x = float(integer(-3, 3)) + 1.0f - 0.25f / float(std::max(1, w >> seamLevel));
+        break;
+      case 7:  // far from [0, 1] but inside the remainders' range (2^22 texels): many periods of the wrap
+        o += vec2(float(integer(-2000, 2000)), float(integer(-2000, 2000)));
+        log2Size = uniform(0.05f, float(levels) - 0.05f);
         break;
       case 6: {  // rho^2 that log2Rho's fastlog2 does not take: 0, subnormal, infinite, NaN
         const float size = pick({0.0f, 1e-22f, 3e-21f, 1e20f, NAN});
@@ -245,6 +249,16 @@ TEST(QuadPairs, TrilinearPairsAreTwoQuadsOnEverySimdLevel) {
   unsigned seed = 100;
   for (const Texture2D* tex : {&t.pow2, &t.npot, &t.pow2Base1, &t.red})
     expectPairsMatch(*tex, trilinear, 6000, ++seed);
+}
+
+// The pair kernel's other wrap modes (all but GL_CLAMP_TO_BORDER, which falls back): the
+// clamps, and the remainders of GL_MIRRORED_REPEAT and of GL_REPEAT on sides not powers of two.
+TEST(QuadPairs, EveryWrapModeOfTheKernelGivesTwoQuads) {
+  const SamplerTextures t;
+  unsigned seed = 150;
+  for (const char* name : {"trilinear, clamp to edge", "trilinear, mirrored repeat", "trilinear, mirror clamp to edge",
+                           "trilinear, repeat s, clamp t"})
+    for (const Texture2D* tex : {&t.pow2, &t.npot, &t.pow2Base1}) expectPairsMatch(*tex, samplerNamed(name), 2000, ++seed);
 }
 
 // Either quad past the kernels' range while the other is in it: s = 2^22 + 1/2 on the
