@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdlib>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -173,15 +174,13 @@ struct EdgeSteps {
       s.lanes1[l] = s.laneOffset[l][1];
       s.lanes2[l] = s.laneOffset[l][2];
     }
-    // An edge function is linear, so its extremes over the box are at the box's corners.
+    // An edge function is linear: over the box, |E| <= |E(corner)| + |A| width + |B| height.
     constexpr int64_t kLimit = int64_t(1) << 51;
-    s.below2p51 = true;
-    for (const int x : {t.minX - 2, t.maxX + 2})
-      for (const int y : {t.minY - 2, t.maxY + 2}) {
-        int64_t e[3];
-        edgesAt(t, x, y, e);
-        s.below2p51 = s.below2p51 && e[1] > -kLimit && e[1] < kLimit && e[2] > -kLimit && e[2] < kLimit;
-      }
+    int64_t e[3];
+    edgesAt(t, t.minX - 2, t.minY - 2, e);
+    const int64_t w = int64_t(t.maxX - t.minX + 4), h = int64_t(t.maxY - t.minY + 4);
+    auto bound = [&](int i) { return std::abs(e[i]) + std::abs(s.stepX[i]) * w + std::abs(s.stepY[i]) * h; };
+    s.below2p51 = bound(1) < kLimit && bound(2) < kLimit;
     return s;
   }
 };
@@ -374,6 +373,15 @@ void writeQuad(const DrawState& st, const PreparedQuad<Shader, N>& p, const vec4
   writeLanes(p.px.color, packed, written);
 }
 
+// A prepared quad's colours before its shader runs: 0 in the lanes that do not run (the
+// shader writes only the running ones; packRGBA8 converts all four), nothing written for a
+// whole quad. (Zeroing a batch's 256 bytes of colours, which GCC does with rep stos, cost
+// `plane` 7 %.)
+template <class Shader, int N>
+void clearIdleColors(const PreparedQuad<Shader, N>& p, vec4 colors[4]) {
+  if (p.live != 0xfu) std::fill(colors, colors + 4, vec4(0));
+}
+
 // Shades a prepared quad of triangle t, by the shader's quad form or lane by lane, and writes it.
 template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
 void shadePrepared(const setup::Triangle<N>& t, const DrawState& st, const typename Shader::Uniforms& u,
@@ -423,7 +431,8 @@ struct QuadBatch {
   void add(const setup::Triangle<N>& t) { triangles[count++] = &t; }  // next() was prepared for t
 
   void shade(const DrawState& st, const typename Shader::Uniforms& u) {
-    vec4 colors[4 * kMax] = {};  // lanes that do not run stay 0 (packRGBA8 converts all four)
+    vec4 colors[4 * kMax];
+    for (int i = 0; i < count; ++i) clearIdleColors(quads[i], colors + 4 * i);
     unsigned discarded[kMax] = {};
     int k = 0;
     for (; k + 2 <= count; k += 2) {
@@ -449,7 +458,9 @@ template <class Shader, int N>
 void shadePreparedPair(const setup::Triangle<N>& t, const DrawState& st, const typename Shader::Uniforms& u,
                        PreparedQuad<Shader, N> (&p)[2]) {
   QuadPair<typename Shader::Varyings> pair{{quadFragment(t, p[0]), quadFragment(t, p[1])}};
-  vec4 colors[8] = {};
+  vec4 colors[8];
+  clearIdleColors(p[0], colors);
+  clearIdleColors(p[1], colors + 4);
   Shader::fragmentQuadPair(u, pair, colors);
   writeQuad<Shader, N>(st, p[0], colors, pair.quad[0].discarded);
   writeQuad<Shader, N>(st, p[1], colors + 4, pair.quad[1].discarded);
