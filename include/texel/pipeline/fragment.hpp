@@ -4,7 +4,6 @@
 
 #include <array>
 #include <cstddef>
-#include <cstring>
 #include <initializer_list>
 #include <type_traits>
 
@@ -108,26 +107,6 @@ inline vec2 pointCoordOf(vec4 c, float x, float y, float size) {
   return vec2(0.5f + (c.x - x) / size, 0.5f - (c.y - y) / size);
 }
 
-// Lane l's Varyings struct from the floats across the lanes (lanes[k] holds float k of every
-// lane): lane l's float k is lanes[k][l], four floats at a time by a 4x4 transpose.
-template <class V>
-void laneStructsOf(const Lanes4* lanes, std::array<V, 4>& out) {
-  constexpr int n = varyingFloats<V>;
-  unsigned char* at[4] = {reinterpret_cast<unsigned char*>(&out[0]), reinterpret_cast<unsigned char*>(&out[1]),
-                          reinterpret_cast<unsigned char*>(&out[2]), reinterpret_cast<unsigned char*>(&out[3])};
-  int k = 0;
-  for (; k + 4 <= n; k += 4) {
-    float values[4][4];  // [lane][j]: float k + j
-    storeTransposed(lanes + k, values);
-    for (int l = 0; l < 4; ++l) std::memcpy(at[l] + sizeof(float) * size_t(k), values[l], sizeof values[l]);
-  }
-  for (; k < n; ++k) {
-    float values[4];
-    lanes[k].store(values);
-    for (int l = 0; l < 4; ++l) std::memcpy(at[l] + sizeof(float) * size_t(k), &values[l], sizeof(float));
-  }
-}
-
 // The whole quad, for a shader's optional quad form (draw.hpp): all four lanes' varyings and
 // built-ins at once, so that what the lanes share (a 2D lookup's lambda and levels) is computed
 // once, without QuadScratch's bookkeeping:
@@ -136,10 +115,7 @@ void laneStructsOf(const Lanes4* lanes, std::array<V, 4>& out) {
 // fragment() gives it; the helpers (lanes not in q.lanes) only supply derivatives.
 template <class V>
 struct QuadFragment {
-  // Each lane's Varyings struct, made from varyingLanes when first asked for (in(), dFdx,
-  // dFdy): a quad form that works across the lanes never pays for the transpose.
-  std::array<V, 4>* quad = nullptr;
-  bool* quadMade = nullptr;  // whether *quad holds them yet
+  const std::array<V, 4>* quad = nullptr;
   unsigned lanes = 0xfu;       // bit k: lane k runs (covered, past the depth test)
   int x = 0, y = 0;            // window position of the quad's bottom-left pixel (lane 2)
   const float* z = nullptr;    // window depth per lane
@@ -158,14 +134,7 @@ struct QuadFragment {
   }
   // gl_PointCoord of a lane (points only).
   vec2 pointCoord(int lane) const { return pointCoordOf(fragCoord(lane), pointX, pointY, pointSize); }
-  const std::array<V, 4>& laneStructs() const {
-    if (!*quadMade) {
-      laneStructsOf(varyingLanes, *quad);
-      *quadMade = true;
-    }
-    return *quad;
-  }
-  const V& in(int lane) const { return laneStructs()[size_t(lane)]; }
+  const V& in(int lane) const { return (*quad)[size_t(lane)]; }
   bool runs(int lane) const { return (lanes >> lane) & 1u; }
   void discard(int lane) { discarded |= 1u << lane; }
 
@@ -177,20 +146,15 @@ struct QuadFragment {
   }
   // The per-quad derivatives, as Fragment's: dFdx = v[1] - v[0], dFdy = v[0] - v[2].
   template <class T>
-  T dFdx(T V::*member) const { return laneStructs()[1].*member - laneStructs()[0].*member; }
+  T dFdx(T V::*member) const { return (*quad)[1].*member - (*quad)[0].*member; }
   template <class T>
-  T dFdy(T V::*member) const { return laneStructs()[0].*member - laneStructs()[2].*member; }
+  T dFdy(T V::*member) const { return (*quad)[0].*member - (*quad)[2].*member; }
 
   // A float or vec3 varying of all four lanes at once: q.inQuad(&Varyings::normal).
   Lanes4 inQuad(float V::*member) const { return varyingLanes[floatIndex(member)]; }
   Vec3x4 inQuad(vec3 V::*member) const {
     const Lanes4* p = varyingLanes + floatIndex(member);
     return {p[0], p[1], p[2]};
-  }
-  // A vec2 varying of each lane, out[l] == in(l).*member, from the floats across the lanes.
-  void inLanes(vec2 V::*member, vec2 out[4]) const {
-    const Lanes4* p = varyingLanes + floatIndex(member);
-    storeInterleaved(p[0], p[1], &out[0].x);
   }
 
  private:

@@ -276,13 +276,12 @@ concept HasQuadPairForm = HasQuadForm<Shader> && requires(const typename Shader:
   Shader::fragmentQuadPair(u, p, colors);
 };
 
-// A quad interpolated and depth-tested, ready to shade: its lanes' varyings (each float
-// across the lanes, and each lane's struct once a shader asks for it: laneStructsOf), depth
-// and 1/w, and the lanes that run.
+// A quad interpolated and depth-tested, ready to shade: its lanes' varyings (each lane's
+// struct, and each float across the lanes for the quad form), depth and 1/w, and the lanes
+// that run.
 template <class Shader, int N>
 struct PreparedQuad {
   std::array<typename Shader::Varyings, 4> quad;
-  bool quadMade;  // whether quad holds the lanes' structs yet
   Lanes4 varyingLanes[N > 0 ? N : 1];
   float z[4], oneOverW[4];
   unsigned live;
@@ -319,27 +318,40 @@ bool prepareQuad(const LanePlanes<N>& planes, const DrawState& st, const PixelTa
   const Lanes4 b1 = select(finiteSum, p1 / sum, l1), b2 = select(finiteSum, p2 / sum, l2);
   d.z.store(p.z);
   sum.store(p.oneOverW);
-  // Varying k across the lanes (float k of Varyings, a struct of floats); each lane's struct
-  // is made from them if the shader asks for it (QuadFragment::laneStructs).
-  for (int k = 0; k < N; ++k) {
-    const Qualifier q = kQualifiers[size_t(k)];
-    if (q == Qualifier::Flat) {
-      p.varyingLanes[k] = planes.a0[k];
-      continue;
+  if constexpr (N > 0) {
+    // Varying k of lane l is float k of quad[l] (Varyings is a struct of floats): four
+    // varyings at a time are transposed from across the lanes into each lane's struct.
+    auto varying = [&](int k) {
+      const Qualifier q = kQualifiers[size_t(k)];
+      if (q == Qualifier::Flat) return planes.a0[k];
+      const bool smooth = q == Qualifier::Smooth && perspective;
+      return planes.a0[k] + (smooth ? b1 : l1) * planes.d1[k] + (smooth ? b2 : l2) * planes.d2[k];
+    };
+    unsigned char* lanesOut[4] = {reinterpret_cast<unsigned char*>(&p.quad[0]), reinterpret_cast<unsigned char*>(&p.quad[1]),
+                                  reinterpret_cast<unsigned char*>(&p.quad[2]), reinterpret_cast<unsigned char*>(&p.quad[3])};
+    int k = 0;
+    for (; k + 4 <= N; k += 4) {
+      Lanes4* v = p.varyingLanes + k;
+      for (int j = 0; j < 4; ++j) v[j] = varying(k + j);
+      float values[4][4];  // [lane][j]: varying k + j
+      storeTransposed(v, values);
+      for (int l = 0; l < 4; ++l) std::memcpy(lanesOut[l] + sizeof(float) * size_t(k), values[l], sizeof values[l]);
     }
-    const bool smooth = q == Qualifier::Smooth && perspective;
-    p.varyingLanes[k] = planes.a0[k] + (smooth ? b1 : l1) * planes.d1[k] + (smooth ? b2 : l2) * planes.d2[k];
+    for (; k < N; ++k) {
+      float lanes[4];
+      p.varyingLanes[k] = varying(k);
+      p.varyingLanes[k].store(lanes);
+      for (int l = 0; l < 4; ++l) std::memcpy(lanesOut[l] + sizeof(float) * size_t(k), &lanes[l], sizeof(float));
+    }
   }
-  p.quadMade = false;
   return true;
 }
 
 // The quad form's view of a prepared quad of triangle t.
 template <class Shader, int N>
-QuadFragment<typename Shader::Varyings> quadFragment(const setup::Triangle<N>& t, PreparedQuad<Shader, N>& p) {
+QuadFragment<typename Shader::Varyings> quadFragment(const setup::Triangle<N>& t, const PreparedQuad<Shader, N>& p) {
   QuadFragment<typename Shader::Varyings> q;
   q.quad = &p.quad;
-  q.quadMade = &p.quadMade;
   q.lanes = p.live;
   q.x = p.qx;
   q.y = p.qy;
@@ -394,8 +406,6 @@ void shadePrepared(const setup::Triangle<N>& t, const DrawState& st, const typen
     Shader::fragmentQuad(u, q, colors);
     discarded = q.discarded;
   } else {
-    if (!p.quadMade) laneStructsOf(p.varyingLanes, p.quad);
-    p.quadMade = true;
     scratch.used = 0;
     scratch.lanes = p.live;
     for (int l = 0; l < 4; ++l) {

@@ -189,18 +189,10 @@ void texture(const Tex& tex, const SamplerState& s, const QuadFragment<V>& q, Fn
   }
 }
 // The same with the coordinate a varying: texture(tex, sampler, q, &Varyings::uv, out).
-// A 2D texture's vec2 varying is read across the lanes (QuadFragment::inLanes), without the
-// lanes' Varyings structs.
 template <class Tex, class V, class C>
 void texture(const Tex& tex, const SamplerState& s, const QuadFragment<V>& q, C V::*coord, vec4 out[4],
              float bias = 0.0f) {
-  if constexpr (std::is_same_v<Tex, Texture2D> && std::is_same_v<C, vec2>) {
-    vec2 c[4];
-    q.inLanes(coord, c);
-    textureQuad(tex, s, c, bias, out, q.lanes);
-  } else {
-    texture(tex, s, q, [coord](const V& v) { return v.*coord; }, out, bias);
-  }
+  texture(tex, s, q, [coord](const V& v) { return v.*coord; }, out, bias);
 }
 // texture() in a shader's pair form (QuadPair, fragment.hpp): out[4 q + k] for each running
 // lane k of quad q, exactly what the quad form's texture() gives it. A 2D texture's two quads
@@ -223,14 +215,7 @@ void texture(const Tex& tex, const SamplerState& s, const QuadPair<V>& p, Fn&& c
 template <class Tex, class V, class C>
 void texture(const Tex& tex, const SamplerState& s, const QuadPair<V>& p, C V::*coord, vec4 out[8],
              float bias = 0.0f) {
-  if constexpr (std::is_same_v<Tex, Texture2D> && std::is_same_v<C, vec2>) {
-    vec2 c[8];
-    p.quad[0].inLanes(coord, c);
-    p.quad[1].inLanes(coord, c + 4);
-    textureQuadPair(tex, s, c, bias, out, p.lanes());
-  } else {
-    texture(tex, s, p, [coord](const V& v) { return v.*coord; }, out, bias);
-  }
+  texture(tex, s, p, [coord](const V& v) { return v.*coord; }, out, bias);
 }
 // textureQueryLod in a fragment shader.
 template <class V>
