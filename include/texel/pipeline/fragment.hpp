@@ -156,6 +156,11 @@ struct QuadFragment {
     const Lanes4* p = varyingLanes + floatIndex(member);
     return {p[0], p[1], p[2]};
   }
+  // A vec2 varying of each lane, out[l] == in(l).*member, from the floats across the lanes.
+  void inLanes(vec2 V::*member, vec2 out[4]) const {
+    const Lanes4* p = varyingLanes + floatIndex(member);
+    storeInterleaved(p[0], p[1], &out[0].x);
+  }
 
  private:
   template <class T>

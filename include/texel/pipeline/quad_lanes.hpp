@@ -72,6 +72,12 @@ inline void storeTransposed(const Lanes4 v[4], float out[4][4]) {
   _mm_storeu_ps(out[3], d);
 }
 
+// The lanes of a and b interleaved, a0 b0 a1 b1 a2 b2 a3 b3, in two 16-byte stores.
+inline void storeInterleaved(Lanes4 a, Lanes4 b, float out[8]) {
+  _mm_storeu_ps(out, _mm_unpacklo_ps(a.v, b.v));
+  _mm_storeu_ps(out + 4, _mm_unpackhi_ps(a.v, b.v));
+}
+
 // A per-lane condition: all ones where it holds.
 struct Mask4 {
   __m128 m;
@@ -133,6 +139,10 @@ struct Lanes4 {
 inline void storeTransposed(const Lanes4 v[4], float out[4][4]) {
   for (int l = 0; l < 4; ++l)
     for (int j = 0; j < 4; ++j) out[l][j] = v[j].v[l];
+}
+
+inline void storeInterleaved(Lanes4 a, Lanes4 b, float out[8]) {
+  for (int l = 0; l < 4; ++l) out[2 * l] = a.v[l], out[2 * l + 1] = b.v[l];
 }
 
 struct Mask4 {

@@ -189,10 +189,20 @@ void texture(const Tex& tex, const SamplerState& s, const QuadFragment<V>& q, Fn
   }
 }
 // The same with the coordinate a varying: texture(tex, sampler, q, &Varyings::uv, out).
+// A 2D texture's vec2 varying is read across the lanes (QuadFragment::inLanes), stored as
+// the quad kernels load it, 16 bytes at a time (a pair's lookup loads its coordinates 8 bytes
+// at a time, and takes them from each lane's struct: a load at an offset into a larger store
+// was measured slower on `plane`).
 template <class Tex, class V, class C>
 void texture(const Tex& tex, const SamplerState& s, const QuadFragment<V>& q, C V::*coord, vec4 out[4],
              float bias = 0.0f) {
-  texture(tex, s, q, [coord](const V& v) { return v.*coord; }, out, bias);
+  if constexpr (std::is_same_v<Tex, Texture2D> && std::is_same_v<C, vec2>) {
+    vec2 c[4];
+    q.inLanes(coord, c);
+    textureQuad(tex, s, c, bias, out, q.lanes);
+  } else {
+    texture(tex, s, q, [coord](const V& v) { return v.*coord; }, out, bias);
+  }
 }
 // texture() in a shader's pair form (QuadPair, fragment.hpp): out[4 q + k] for each running
 // lane k of quad q, exactly what the quad form's texture() gives it. A 2D texture's two quads
