@@ -176,7 +176,6 @@ inline unsigned runningLanes(unsigned lanes) {
   return (inside & running) == running;
 }
 
-
 // One axis of the sixteen lanes, each on its own level: table 8.20's wrap in `mode` (every
 // mode but GL_CLAMP_TO_BORDER), as filter_rgba8.cpp's wrapTexels computes it lane by lane.
 struct WrapAxis16 {

@@ -528,7 +528,8 @@ struct QuadLevels {
     auto load2 = [&](int k) { return _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(&c[k].x))); };
     const __m128 q0a = _mm_movelh_ps(load2(0), load2(1)), q0b = _mm_movelh_ps(load2(2), load2(3));  // quad 0
     const __m128 q1a = _mm_movelh_ps(load2(4), load2(5)), q1b = _mm_movelh_ps(load2(6), load2(7));  // quad 1
-    const __m128 c02q0 = _mm_shuffle_ps(q0a, q0b, _MM_SHUFFLE(1, 0, 1, 0)), c02q1 = _mm_shuffle_ps(q1a, q1b, _MM_SHUFFLE(1, 0, 1, 0));
+    const __m128 c02q0 = _mm_shuffle_ps(q0a, q0b, _MM_SHUFFLE(1, 0, 1, 0));  // c0 c2 of quad 0
+    const __m128 c02q1 = _mm_shuffle_ps(q1a, q1b, _MM_SHUFFLE(1, 0, 1, 0));  // of quad 1
     // Lanes: dPdx = c1 - c0 and dPdy = c0 - c2 of quad 0, then of quad 1.
     const __m128 x = _mm_mul_ps(_mm_sub_ps(_mm_shuffle_ps(q0a, q1a, _MM_SHUFFLE(0, 2, 0, 2)),
                                            _mm_shuffle_ps(c02q0, c02q1, _MM_SHUFFLE(2, 0, 2, 0))),

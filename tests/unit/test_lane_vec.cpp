@@ -191,7 +191,8 @@ TEST(LaneVec, QuadDepthTakesTheFastConversionWhereItMay) {
     for (int qx = 0; qx < 1024; qx += 30) {
       int64_t e[3];
       raster::edgesAt(small, qx, qy, e);
-      const raster::QuadDepth got = raster::QuadDepth::of(planes, e, fast), want = raster::QuadDepth::of(planes, e, exact);
+      const raster::QuadDepth got = raster::QuadDepth::of(planes, e, fast);
+      const raster::QuadDepth want = raster::QuadDepth::of(planes, e, exact);
       for (int l = 0; l < 4; ++l) {
         ASSERT_EQ(std::bit_cast<uint32_t>(got.l1[l]), std::bit_cast<uint32_t>(want.l1[l]));
         ASSERT_EQ(std::bit_cast<uint32_t>(got.l2[l]), std::bit_cast<uint32_t>(want.l2[l]));

@@ -258,7 +258,8 @@ TEST(QuadPairs, EveryWrapModeOfTheKernelGivesTwoQuads) {
   unsigned seed = 150;
   for (const char* name : {"trilinear, clamp to edge", "trilinear, mirrored repeat", "trilinear, mirror clamp to edge",
                            "trilinear, repeat s, clamp t"})
-    for (const Texture2D* tex : {&t.pow2, &t.npot, &t.pow2Base1}) expectPairsMatch(*tex, samplerNamed(name), 2000, ++seed);
+    for (const Texture2D* tex : {&t.pow2, &t.npot, &t.pow2Base1})
+      expectPairsMatch(*tex, samplerNamed(name), 2000, ++seed);
 }
 
 // Either quad past the kernels' range while the other is in it: s = 2^22 + 1/2 on the
@@ -290,9 +291,10 @@ TEST(QuadPairs, EverySamplerAndFormatGivesTwoQuads) {
 }
 
 // The same for cube maps (textureQuadPair on a TextureCube; the AVX-512 kernel
-// trilinearQuadPairCube), with the directions given lane by lane or across the lanes: quads of directions all round the cube, footprints from well
-// inside a face to across its edges and corners (the per-footprint path), lambda from
-// magnified to beyond the last level, GL_TEXTURE_CUBE_MAP_SEAMLESS on and off.
+// trilinearQuadPairCube), with the directions given lane by lane or across the lanes: quads
+// of directions all round the cube, footprints from well inside a face to across its edges
+// and corners (the per-footprint path), lambda from magnified to beyond the last level,
+// GL_TEXTURE_CUBE_MAP_SEAMLESS on and off.
 TextureCube noiseCube(int size, unsigned seed, InternalFormat format = InternalFormat::RGBA8) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> value(0.0f, 1.0f);
