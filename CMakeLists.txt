@@ -65,6 +65,7 @@ add_library(texel
   src/pipeline/context.cpp
   src/pipeline/thread_pool.cpp
   src/pipeline/simd.cpp
+  src/pipeline/depth_pass.cpp
   src/geometry/mesh.cpp
   src/geometry/obj.cpp
   src/geometry/obj_reader.cpp
@@ -109,7 +110,8 @@ add_custom_command(
   COMMENT "Embedding the gallery's scene files" VERBATIM)
 add_library(texel::texel ALIAS texel)
 # The SIMD kernels give the scalar path's bits only if no multiply-add is fused (simd.hpp).
-set_source_files_properties(src/texture/filter_rgba8.cpp src/texture/filter_rgba8_pair.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(src/texture/filter_rgba8.cpp src/texture/filter_rgba8_pair.cpp src/pipeline/depth_pass.cpp
+                            PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
 target_include_directories(texel PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -30,6 +30,7 @@
 
 #include "texel/huge_pages.hpp"
 #include "texel/pipeline/context.hpp"
+#include "texel/pipeline/depth_pass.hpp"
 #include "texel/pipeline/rasterizer.hpp"
 
 namespace texel {
@@ -102,22 +103,6 @@ void addCoverage(const setup::Triangle<N>& t, int tilesX, int rx0, int ry0, int 
     }
 }
 
-// Which triangle of a tile's bin owns each pixel of the tile. The origin is the tile's
-// lower-left corner rounded down to even coordinates (quads are aligned to those), so a
-// tile's quads fit in (kTileSize + 2)^2 pixels even when the scissor cuts it at odd ones.
-struct TileOwners {
-  static constexpr uint32_t kNone = ~0u;
-  static constexpr int kSide = kTileSize + 2;
-  int x0, y0;
-  uint32_t owner[kSide * kSide];
-
-  explicit TileOwners(const TileRect& r) : x0(r.x0 & ~1), y0(r.y0 & ~1) {
-    for (int y = r.y0; y < r.y1; ++y)
-      for (int x = r.x0; x < r.x1; ++x) at(x, y) = kNone;
-  }
-  uint32_t& at(int x, int y) { return owner[(y - y0) * kSide + (x - x0)]; }
-};
-
 // A quad's four owners (TileOwners), and which lanes a given triangle owns: bit l where
 // id[l] == k (SSE2: the four compared at once).
 struct QuadOwners {
@@ -151,30 +136,11 @@ ResolveCounts rasterizeTileResolved(std::span<const uint32_t> bin, TriangleOf&& 
                            const DrawState& st, const typename Shader::Uniforms& u, const PixelTarget& target) {
   TileOwners owners(r);
   ResolveCounts counts;
-  // Pass 1, depth: each covered quad's depth test and write (rasterizer.hpp), in submission
-  // order; the lanes that pass take the triangle as their owner.
-  for (size_t k = 0; k < bin.size(); ++k) {
-    const setup::Triangle<N>& t = triangleOf(bin[k]);
-    const LanePlanes<N> planes = LanePlanes<N>::template of<Shader>(t);
-    const EdgeSteps steps = EdgeSteps::of(t);
-    const bool writeDepth = st.depth.test && st.depth.write;
-    forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
-      const QuadDepth d = QuadDepth::of(planes, e, steps);
-      const QuadPixels px(target, qx, qy);
-      const unsigned live = depthTest(st, px, d.z, mask);
-      if (!live) return;
-      ++counts.forwardQuads;
-      if (writeDepth) {
-        float z[4];
-        d.z.store(z);
-        writeLanes(px.depth, z, live);
-      }
-      const uint32_t id = uint32_t(k);
-      uint32_t* rows[2] = {&owners.at(qx, qy + 1), &owners.at(qx, qy)};
-      const uint32_t ids[4] = {id, id, id, id};
-      writeLanes(rows, ids, live);
-    });
-  }
+  // Pass 1, depth: each covered pixel's depth test and write (depth_pass.hpp), in submission
+  // order; the pixels that pass take the triangle as their owner.
+  for (size_t k = 0; k < bin.size(); ++k)
+    counts.forwardQuads += depthPass(triangleOf(bin[k]), r, st.depth, target, owners, uint32_t(k));
+
   if (!st.colorWrite) return counts;  // nothing to shade: the shader has no other effect
 
   // Pass 2, shading: each quad once per owner, with the owner's lanes running. A triangle's

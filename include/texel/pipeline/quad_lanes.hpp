@@ -23,6 +23,7 @@ struct Lanes4 {
 
   static Lanes4 splat(float x) { return {_mm_set1_ps(x)}; }
   static Lanes4 load(const float* p) { return {_mm_loadu_ps(p)}; }
+  static Lanes4 set(float l0, float l1, float l2, float l3) { return {_mm_setr_ps(l0, l1, l2, l3)}; }
   // Each lane's int64 as the nearest float (cvtsi2ss, as the scalar float(int64_t)).
   static Lanes4 fromInt64(const int64_t x[4]) {
     return {_mm_setr_ps(float(x[0]), float(x[1]), float(x[2]), float(x[3]))};
@@ -109,6 +110,7 @@ struct Lanes4 {
 
   static Lanes4 splat(float x) { return {{x, x, x, x}}; }
   static Lanes4 load(const float* p) { return {{p[0], p[1], p[2], p[3]}}; }
+  static Lanes4 set(float l0, float l1, float l2, float l3) { return {{l0, l1, l2, l3}}; }
   static Lanes4 fromInt64(const int64_t x[4]) { return {{float(x[0]), float(x[1]), float(x[2]), float(x[3])}}; }
   static Lanes4 fromInt64Below2p51(int64_t base, const int64_t offset[4]) {
     return {{float(base + offset[0]), float(base + offset[1]), float(base + offset[2]), float(base + offset[3])}};

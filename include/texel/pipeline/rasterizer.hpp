@@ -131,6 +131,16 @@ struct LanePlanes {
   }
 };
 
+// The depth plane alone (LanePlanes' first four), for the depth pass (depth_pass.hpp).
+struct DepthPlanes {
+  Lanes4 invArea, z0, dz1, dz2;
+
+  template <int N>
+  static DepthPlanes of(const setup::Triangle<N>& t) {
+    return {Lanes4::splat(t.invArea), Lanes4::splat(t.z0), Lanes4::splat(t.dz1), Lanes4::splat(t.dz2)};
+  }
+};
+
 // Stores the values of the lanes in `lanes` of a quad to the buffer rows[0] (lanes 0, 1: the
 // top row) and rows[1] (lanes 2, 3).
 template <class T>
@@ -186,12 +196,12 @@ struct EdgeSteps {
 };
 
 // The screen-space barycentrics l1, l2 of a quad's four lanes and their window depth, from
-// the edge functions e at lane 2.
+// the edge functions e at lane 2; planes: LanePlanes or DepthPlanes.
 struct QuadDepth {
   Lanes4 l1, l2, z;
 
-  template <int N>
-  static QuadDepth of(const LanePlanes<N>& planes, const int64_t e[3], const EdgeSteps& s) {
+  template <class Planes>
+  static QuadDepth of(const Planes& planes, const int64_t e[3], const EdgeSteps& s) {
     QuadDepth d;
     if (s.below2p51) {  // the common case: the same floats, converted two lanes at a time
       d.l1 = Lanes4::fromInt64Below2p51(e[1], s.lanes1) * planes.invArea;
@@ -246,19 +256,18 @@ struct QuadPixels {
 
 // §17.3.4: the lanes of `mask` whose fragments pass the depth test (all of them when the
 // test is off).
+inline unsigned depthTest(const DepthState& depth, const QuadPixels& px, Lanes4 z, unsigned mask) {
+  if (!depth.test) return mask;
+  // The stored depths put together in registers, not in an array: a partial quad's array,
+  // stored lane by lane and then loaded whole, stalls store-to-load forwarding.
+  const Lanes4 stored = mask == 0xfu  // the common case, without a branch per lane
+                            ? Lanes4::set(px.depth[0][0], px.depth[0][1], px.depth[1][0], px.depth[1][1])
+                            : Lanes4::set(mask & 1u ? px.depth[0][0] : 0.0f, mask & 2u ? px.depth[0][1] : 0.0f,
+                                          mask & 4u ? px.depth[1][0] : 0.0f, mask & 8u ? px.depth[1][1] : 0.0f);
+  return mask & depthPasses(depth.func, z, stored);
+}
 inline unsigned depthTest(const DrawState& st, const QuadPixels& px, Lanes4 z, unsigned mask) {
-  if (!st.depth.test) return mask;
-  float stored[4] = {0, 0, 0, 0};
-  if (mask == 0xfu) {  // the common case, without a branch per lane
-    stored[0] = px.depth[0][0];
-    stored[1] = px.depth[0][1];
-    stored[2] = px.depth[1][0];
-    stored[3] = px.depth[1][1];
-  } else {
-    for (int l = 0; l < 4; ++l)
-      if (mask & (1u << l)) stored[l] = px.depth[l >> 1][l & 1];
-  }
-  return mask & depthPasses(st.depth.func, z, Lanes4::load(stored));
+  return depthTest(st.depth, px, z, mask);
 }
 
 // How shadeQuad treats the depth buffer.
