@@ -8,6 +8,7 @@
 #include "filter_rgba8.hpp"
 
 #include <bit>
+#include <cstring>
 
 #if defined(__x86_64__)
 // GCC 12's AVX-512 headers start many intrinsics from _mm512_undefined_*, which its
@@ -86,16 +87,39 @@ namespace {
     if (lanes & (1u << lane[i])) _mm_storeu_ps(&out[lane[i]].x, _mm_load_ps(f + 4 * i));
 }
 
+// Eight lanes' two texels (i, j) and (i + 1, j), neighbours in memory, at texel offsets o[k]:
+// lanes 0-3 of level `low`, 4-7 of level `high`, each as one 64-bit element. Loaded one by one
+// rather than gathered: on the AMD cores measured, a 64-bit gather of eight elements took
+// 1.5 times as long as eight loads and inserts, its indices stored and reloaded included.
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512i loadTexelPairs8(const uint32_t* low, const uint32_t* high,
+                                                                   const uint32_t o[8]) {
+  auto pairAt = [](const uint32_t* level, uint32_t offset) {
+    long long both;
+    std::memcpy(&both, level + offset, sizeof both);
+    return both;
+  };
+  const __m128i q0 = _mm_insert_epi64(_mm_cvtsi64_si128(pairAt(low, o[0])), pairAt(low, o[1]), 1);
+  const __m128i q1 = _mm_insert_epi64(_mm_cvtsi64_si128(pairAt(low, o[2])), pairAt(low, o[3]), 1);
+  const __m128i q2 = _mm_insert_epi64(_mm_cvtsi64_si128(pairAt(high, o[4])), pairAt(high, o[5]), 1);
+  const __m128i q3 = _mm_insert_epi64(_mm_cvtsi64_si128(pairAt(high, o[6])), pairAt(high, o[7]), 1);
+  const __m256i lanes03 = _mm256_inserti128_si256(_mm256_castsi128_si256(q0), q1, 1);
+  const __m256i lanes47 = _mm256_inserti128_si256(_mm256_castsi128_si256(q2), q3, 1);
+  return _mm512_inserti64x4(_mm512_castsi256_si512(lanes03), lanes47, 1);
+}
+
 // Each lane's two texels (i0, j) and (i0 + 1, j), neighbours in memory, of the rows at
-// offsets row0 and row1 (in texels, from each lane's level): t00, t10 from row0, t01, t11
-// from row1. One 64-bit element brings both texels.
-[[gnu::always_inline]] TEXEL_AVX512 inline void gatherTexelPairs(__m512i baseLow, __m512i baseHigh, __m512i row0,
+// offsets row0 and row1 (in texels, from each lane's level: lanes 4 m .. 4 m + 3 on
+// texels[m]): t00, t10 from row0, t01, t11 from row1. One 64-bit element brings both texels.
+[[gnu::always_inline]] TEXEL_AVX512 inline void gatherTexelPairs(const uint32_t* const texels[4], __m512i row0,
                                                                  __m512i row1, __m512i& t00, __m512i& t10,
                                                                  __m512i& t01, __m512i& t11) {
-  const __m512i r0Low = _mm512_i64gather_epi64(addresses(baseLow, _mm512_castsi512_si256(row0)), nullptr, 1);
-  const __m512i r0High = _mm512_i64gather_epi64(addresses(baseHigh, _mm512_extracti64x4_epi64(row0, 1)), nullptr, 1);
-  const __m512i r1Low = _mm512_i64gather_epi64(addresses(baseLow, _mm512_castsi512_si256(row1)), nullptr, 1);
-  const __m512i r1High = _mm512_i64gather_epi64(addresses(baseHigh, _mm512_extracti64x4_epi64(row1, 1)), nullptr, 1);
+  alignas(64) uint32_t o[32];
+  _mm512_store_si512(o, row0);
+  _mm512_store_si512(o + 16, row1);
+  const __m512i r0Low = loadTexelPairs8(texels[0], texels[1], o);
+  const __m512i r0High = loadTexelPairs8(texels[2], texels[3], o + 8);
+  const __m512i r1Low = loadTexelPairs8(texels[0], texels[1], o + 16);
+  const __m512i r1High = loadTexelPairs8(texels[2], texels[3], o + 24);
   // Even dwords are the left texels, odd the right.
   const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
   const __m512i odds = _mm512_add_epi32(evens, _mm512_set1_epi32(1));
@@ -271,12 +295,12 @@ template <bool RepeatPow2>
     ra = _mm512_mullo_epi32(ja, width), rb = _mm512_mullo_epi32(jb, width);
   }
   const uint32_t* const texels[4] = {levels[0].texels, levels[1].texels, levels[2].texels, levels[3].texels};
-  __m512i baseLow, baseHigh;
-  levelBases(texels, baseLow, baseHigh);
   __m512i t00, t10, t01, t11;
   if (_mm512_cmpeq_epi32_mask(ib, _mm512_add_epi32(ia, ones)) == 0xffff) {  // no lane wraps between its texels
-    gatherTexelPairs(baseLow, baseHigh, _mm512_add_epi32(ra, ia), _mm512_add_epi32(rb, ia), t00, t10, t01, t11);
+    gatherTexelPairs(texels, _mm512_add_epi32(ra, ia), _mm512_add_epi32(rb, ia), t00, t10, t01, t11);
   } else {
+    __m512i baseLow, baseHigh;
+    levelBases(texels, baseLow, baseHigh);
     t00 = gatherTexels(baseLow, baseHigh, _mm512_add_epi32(ra, ia));
     t10 = gatherTexels(baseLow, baseHigh, _mm512_add_epi32(ra, ib));
     t01 = gatherTexels(baseLow, baseHigh, _mm512_add_epi32(rb, ia));
@@ -329,10 +353,8 @@ TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], co
   const __m512i index00 = _mm512_maskz_mov_epi32(__mmask16(running), _mm512_add_epi32(_mm512_mullo_epi32(row, n), i0));
   const __m512i index01 = _mm512_maskz_mov_epi32(__mmask16(running), _mm512_add_epi32(index00, n));
   const uint32_t* const texels[4] = {levels[0].texels, levels[1].texels, levels[2].texels, levels[3].texels};
-  __m512i baseLow, baseHigh;
-  levelBases(texels, baseLow, baseHigh);
   __m512i t00, t10, t01, t11;
-  gatherTexelPairs(baseLow, baseHigh, index00, index01, t00, t10, t01, t11);
+  gatherTexelPairs(texels, index00, index01, t00, t10, t01, t11);
   // Eq. 8.13's weights, each lane's own: q15Blend's low results are lanes 0, 1, 4, 5, its high
   // ones lanes 2, 3, 6, 7, each over its four channels.
   const __m512 w = _mm512_insertf32x4(_mm512_castps128_ps512(_mm_loadu_ps(quads[0].weight)),
