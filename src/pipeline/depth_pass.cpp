@@ -1,13 +1,12 @@
-// The depth pass on 8x2 stamps with AVX-512 (texel/pipeline/depth_pass.hpp). Lane k of a
-// stamp at (x, y) is pixel (x + k % 8, y + k / 8): lanes 0-7 the quad row's bottom pixel row,
-// 8-15 its top row, so that lanes 2j, 2j + 1, 2j + 8, 2j + 9 are the stamp's quad j. Each
-// pixel gets what the portable pass computes for it: its edge functions exactly (int64), the
-// same coverage test E_i >= bias_i, the same floats l_i = float(E_i) * invArea (cvtqq2ps
-// rounds as cvtsi2ss does), z = clamp01((z0 + l1 dz1) + l2 dz2) and the same comparison.
-// Compiled with -ffp-contract=off, so that no multiply-add is fused.
+// Hidden-surface removal's depth pass on 8x2 stamps with AVX-512 (texel/pipeline/depth_pass.hpp).
+// Lane k of the stamp at (x, y) is pixel (x + k % 8, y + k / 8): lanes 0-7 its quad row's
+// bottom pixel row, 8-15 its top row, so that lanes 2j, 2j + 1, 2j + 8, 2j + 9 are the stamp's
+// quad j. Compiled with -ffp-contract=off, so that no multiply-add is fused.
 #include "texel/pipeline/depth_pass.hpp"
 
 #include <algorithm>
+
+#include "texel/pipeline/rasterizer.hpp"
 
 #if defined(__x86_64__)
 // GCC 12's AVX-512 headers start many intrinsics from _mm512_undefined_*, which its
@@ -27,7 +26,7 @@ namespace {
 
 // §17.3.4's comparison of z against the stored depth on every lane; the predicates are
 // those of the SSE comparisons depthPasses uses (true for NaN only in GL_NOTEQUAL).
-TEXEL_AVX512 inline __mmask16 depthPasses16(DepthFunc func, __m512 z, __m512 stored) {
+[[gnu::always_inline]] TEXEL_AVX512 inline __mmask16 depthPasses16(DepthFunc func, __m512 z, __m512 stored) {
   switch (func) {
     case DepthFunc::Never: return 0;
     case DepthFunc::Less: return _mm512_cmp_ps_mask(z, stored, _CMP_LT_OS);
@@ -47,11 +46,102 @@ inline unsigned columnsInside(int x, int x0, int x1) {
   return to > from ? ((1u << to) - 1u) & ~((1u << from) - 1u) : 0u;
 }
 
+// A triangle's stamps over one tile: the quads' span (forEachCoveredQuad's), each edge's
+// values at a stamp's lanes relative to its bottom-left pixel, its bias and steps, and the
+// depth plane.
+struct StampEdges {
+  int qx0, qy0, qx1, qy1;
+  __m512i laneBottom[3], laneTop[3], bias[3];
+  int64_t stampStep[3], rowStep[3];
+  __m512 invArea, z0, dz1, dz2;
+};
+
+// false where the triangle has no quad in the tile.
+[[gnu::always_inline]] TEXEL_AVX512 inline bool stampEdgesOf(const DepthTriangle& t, const TileRect& r,
+                                                             StampEdges& s) {
+  // Quads are aligned to even pixel coordinates; the stamps start at the first quad.
+  s.qx0 = std::max(t.minX, r.x0) & ~1, s.qy0 = std::max(t.minY, r.y0) & ~1;
+  s.qx1 = std::min(t.maxX, r.x1 - 1), s.qy1 = std::min(t.maxY, r.y1 - 1);
+  if (s.qx0 > s.qx1 || s.qy0 > s.qy1) return false;
+  const __m512i column = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7);
+  for (int i = 0; i < 3; ++i) {
+    const int64_t stepX = t.A[i] * setup::kOne, stepY = t.B[i] * setup::kOne;
+    s.laneBottom[i] = _mm512_mullo_epi64(column, _mm512_set1_epi64(stepX));
+    s.laneTop[i] = _mm512_add_epi64(s.laneBottom[i], _mm512_set1_epi64(stepY));
+    s.bias[i] = _mm512_set1_epi64(t.bias[i]);
+    s.stampStep[i] = 8 * stepX;
+    s.rowStep[i] = 2 * stepY;
+  }
+  s.invArea = _mm512_set1_ps(t.invArea), s.z0 = _mm512_set1_ps(t.z0);
+  s.dz1 = _mm512_set1_ps(t.dz1), s.dz2 = _mm512_set1_ps(t.dz2);
+  return true;
+}
+
+// The edge functions at the centre of pixel (x, y) (edgesAt).
+inline void edgesAt(const DepthTriangle& t, int x, int y, int64_t e[3]) {
+  const int64_t px = int64_t(x) * setup::kOne + setup::kHalf, py = int64_t(y) * setup::kOne + setup::kHalf;
+  for (int i = 0; i < 3; ++i) e[i] = t.A[i] * px + t.B[i] * py + t.C[i];
+}
+
+// Which rows of the quad row at qy lie inside the tile: bit 0 the bottom one, bit 1 the top.
+inline unsigned rowsInside(const TileRect& r, int qy) {
+  return unsigned(qy >= r.y0 && qy < r.y1) | unsigned(qy + 1 >= r.y0 && qy + 1 < r.y1) << 1;
+}
+
 // Sixteen int64 edge values as floats, l = float(E) * invArea: lanes 0-7 from `bottom`,
 // 8-15 from `top`.
-TEXEL_AVX512 inline __m512 barycentric(__m512i bottom, __m512i top, __m512 invArea) {
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512 barycentric(__m512i bottom, __m512i top, __m512 invArea) {
   const __m512 e = _mm512_insertf32x8(_mm512_castps256_ps512(_mm512_cvtepi64_ps(bottom)), _mm512_cvtepi64_ps(top), 1);
   return _mm512_mul_ps(e, invArea);
+}
+
+// The stamp whose bottom-left pixel has the edge functions e: its lanes covered among
+// `inside` (returned), and for them l1, l2 and z (QuadDepth's clamp01(z0 + l1 dz1 + l2 dz2),
+// NaN -> 0: maxps gives its second operand).
+struct Stamp {
+  __m512 l1, l2, z;
+};
+[[gnu::always_inline]] TEXEL_AVX512 inline __mmask16 coverStamp(const StampEdges& s, const int64_t e[3],
+                                                                __mmask16 inside, Stamp& out) {
+  __m512i bottom[3], top[3];
+  for (int i = 0; i < 3; ++i) {
+    const __m512i ei = _mm512_set1_epi64(e[i]);
+    bottom[i] = _mm512_add_epi64(ei, s.laneBottom[i]);
+    top[i] = _mm512_add_epi64(ei, s.laneTop[i]);
+    inside &= __mmask16(_mm512_cmpge_epi64_mask(bottom[i], s.bias[i]) |
+                        unsigned(_mm512_cmpge_epi64_mask(top[i], s.bias[i])) << 8);
+  }
+  if (!inside) return 0;
+  out.l1 = barycentric(bottom[1], top[1], s.invArea);
+  out.l2 = barycentric(bottom[2], top[2], s.invArea);
+  const __m512 sum = _mm512_add_ps(_mm512_add_ps(s.z0, _mm512_mul_ps(out.l1, s.dz1)), _mm512_mul_ps(out.l2, s.dz2));
+  out.z = _mm512_min_ps(_mm512_max_ps(sum, _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
+  return inside;
+}
+
+// The lanes of `lanes` whose z passes the depth test against the rows at `bottom` and `top`
+// (each read only where a lane of its row is in `lanes`).
+[[gnu::always_inline]] TEXEL_AVX512 inline __mmask16 depthTest16(const DepthState& depth, __m512 z,
+                                                                 const float* bottom, const float* top,
+                                                                 __mmask16 lanes) {
+  if (!depth.test) return lanes;
+  const __m256 storedBottom = _mm256_maskz_loadu_ps(__mmask8(lanes), bottom);
+  const __m256 storedTop = _mm256_maskz_loadu_ps(__mmask8(lanes >> 8), top);
+  const __m512 stored = _mm512_insertf32x8(_mm512_castps256_ps512(storedBottom), storedTop, 1);
+  return lanes & depthPasses16(depth.func, z, stored);
+}
+
+// The stamp's quads with a lane in `lanes`: bit j for quad j (bits 2j, 2j + 1 of either row).
+inline unsigned quadsOf(unsigned lanes) {
+  const unsigned either = (lanes | lanes >> 8) & 0xffu;
+  return (either | either >> 1) & 0x55u;
+}
+
+// The quad's rows in the target, as QuadPixels has them (above the framebuffer's last row the
+// top lanes are never inside, and the row stays inside the buffer): offsets of x = target.x0.
+inline void targetRows(const PixelTarget& target, int qy, size_t& bottom, size_t& top) {
+  bottom = size_t(qy - target.y0) * target.pitch;
+  top = qy < target.lastRow ? bottom + target.pitch : bottom;
 }
 
 }  // namespace
@@ -59,72 +149,33 @@ TEXEL_AVX512 inline __m512 barycentric(__m512i bottom, __m512i top, __m512 invAr
 TEXEL_AVX512 bool depthPassAvx512(const DepthTriangle& t, const TileRect& r, const DepthState& depth,
                                   const PixelTarget& target, TileOwners& owners, uint32_t id, uint64_t& quads) {
   quads = 0;
-  // Quads are aligned to even pixel coordinates; the stamps start at the first quad.
-  const int qx0 = std::max(t.minX, r.x0) & ~1, qy0 = std::max(t.minY, r.y0) & ~1;
-  const int qx1 = std::min(t.maxX, r.x1 - 1), qy1 = std::min(t.maxY, r.y1 - 1);
-  if (qx0 > qx1 || qy0 > qy1) return true;
-
-  // Each edge's values at the stamp's lanes relative to its bottom-left pixel, and its bias.
-  const __m512i column = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7);
-  __m512i laneBottom[3], laneTop[3], bias[3];
-  int64_t rowStart[3], stampStep[3], rowStep[3];
-  const int64_t px = int64_t(qx0) * setup::kOne + setup::kHalf, py = int64_t(qy0) * setup::kOne + setup::kHalf;
-  for (int i = 0; i < 3; ++i) {
-    const int64_t stepX = t.A[i] * setup::kOne, stepY = t.B[i] * setup::kOne;
-    laneBottom[i] = _mm512_mullo_epi64(column, _mm512_set1_epi64(stepX));
-    laneTop[i] = _mm512_add_epi64(laneBottom[i], _mm512_set1_epi64(stepY));
-    bias[i] = _mm512_set1_epi64(t.bias[i]);
-    rowStart[i] = t.A[i] * px + t.B[i] * py + t.C[i];  // edgesAt(qx0, qy0)
-    stampStep[i] = 8 * stepX;
-    rowStep[i] = 2 * stepY;
-  }
-  const __m512 invArea = _mm512_set1_ps(t.invArea), z0 = _mm512_set1_ps(t.z0);
-  const __m512 dz1 = _mm512_set1_ps(t.dz1), dz2 = _mm512_set1_ps(t.dz2);
-  const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
+  StampEdges s;
+  if (!stampEdgesOf(t, r, s)) return true;
   const __m256i ids = _mm256_set1_epi32(int(id));
   const bool writeDepth = depth.test && depth.write;
-
-  for (int qy = qy0; qy <= qy1; qy += 2) {
-    const unsigned rowsInside = unsigned(qy >= r.y0 && qy < r.y1) | unsigned(qy + 1 >= r.y0 && qy + 1 < r.y1) << 1;
+  int64_t rowStart[3];
+  edgesAt(t, s.qx0, s.qy0, rowStart);
+  for (int qy = s.qy0; qy <= s.qy1; qy += 2) {
+    const unsigned rows = rowsInside(r, qy);
     int64_t e[3] = {rowStart[0], rowStart[1], rowStart[2]};
-    for (int i = 0; i < 3; ++i) rowStart[i] += rowStep[i];
-    if (!rowsInside) continue;
-    // The quad's rows in the target, as QuadPixels has them (above the framebuffer's last
-    // row the top lanes are never inside, and the row stays inside the buffer).
-    const size_t bottomRow = size_t(qy - target.y0) * target.pitch;
-    const size_t topRow = qy < target.lastRow ? bottomRow + target.pitch : bottomRow;
-    for (int x = qx0; x <= qx1; x += 8, e[0] += stampStep[0], e[1] += stampStep[1], e[2] += stampStep[2]) {
+    for (int i = 0; i < 3; ++i) rowStart[i] += s.rowStep[i];
+    if (!rows) continue;
+    size_t bottomRow, topRow;
+    targetRows(target, qy, bottomRow, topRow);
+    for (int x = s.qx0; x <= s.qx1; x += 8, e[0] += s.stampStep[0], e[1] += s.stampStep[1], e[2] += s.stampStep[2]) {
       const unsigned columns = columnsInside(x, r.x0, r.x1);
-      __mmask16 inside = __mmask16((rowsInside & 1u ? columns : 0u) | (rowsInside & 2u ? columns << 8 : 0u));
-      __m512i bottom[3], top[3];
-      for (int i = 0; i < 3; ++i) {
-        const __m512i ei = _mm512_set1_epi64(e[i]);
-        bottom[i] = _mm512_add_epi64(ei, laneBottom[i]);
-        top[i] = _mm512_add_epi64(ei, laneTop[i]);
-        inside &= __mmask16(_mm512_cmpge_epi64_mask(bottom[i], bias[i]) |
-                            unsigned(_mm512_cmpge_epi64_mask(top[i], bias[i])) << 8);
-      }
-      if (!inside) continue;
-      // QuadDepth's z: clamp01(z0 + l1 dz1 + l2 dz2), NaN -> 0 (maxps gives its second operand).
-      const __m512 l1 = barycentric(bottom[1], top[1], invArea), l2 = barycentric(bottom[2], top[2], invArea);
-      const __m512 sum = _mm512_add_ps(_mm512_add_ps(z0, _mm512_mul_ps(l1, dz1)), _mm512_mul_ps(l2, dz2));
-      const __m512 z = _mm512_min_ps(_mm512_max_ps(sum, zero), one);
+      const __mmask16 inside = __mmask16((rows & 1u ? columns : 0u) | (rows & 2u ? columns << 8 : 0u));
+      Stamp stamp;
+      const __mmask16 covered = coverStamp(s, e, inside, stamp);
+      if (!covered) continue;
       float* const depthBottom = target.depth + bottomRow + size_t(x - target.x0);
       float* const depthTop = target.depth + topRow + size_t(x - target.x0);
-      __mmask16 live = inside;
-      if (depth.test) {
-        const __m256 storedBottom = _mm256_maskz_loadu_ps(__mmask8(inside), depthBottom);
-        const __m256 storedTop = _mm256_maskz_loadu_ps(__mmask8(inside >> 8), depthTop);
-        const __m512 stored = _mm512_insertf32x8(_mm512_castps256_ps512(storedBottom), storedTop, 1);
-        live &= depthPasses16(depth.func, z, stored);
-        if (!live) continue;
-      }
-      // The stamp's quads with a pixel that passed: quad j holds bits 2j, 2j + 1 of either row.
-      const unsigned either = (unsigned(live) | unsigned(live) >> 8) & 0xffu;
-      quads += unsigned(__builtin_popcount((either | either >> 1) & 0x55u));
+      const __mmask16 live = depthTest16(depth, stamp.z, depthBottom, depthTop, covered);
+      if (!live) continue;
+      quads += unsigned(__builtin_popcount(quadsOf(live)));
       if (writeDepth) {
-        _mm256_mask_storeu_ps(depthBottom, __mmask8(live), _mm512_castps512_ps256(z));
-        _mm256_mask_storeu_ps(depthTop, __mmask8(live >> 8), _mm512_extractf32x8_ps(z, 1));
+        _mm256_mask_storeu_ps(depthBottom, __mmask8(live), _mm512_castps512_ps256(stamp.z));
+        _mm256_mask_storeu_ps(depthTop, __mmask8(live >> 8), _mm512_extractf32x8_ps(stamp.z, 1));
       }
       _mm256_mask_storeu_epi32(&owners.at(x, qy), __mmask8(live), ids);
       _mm256_mask_storeu_epi32(&owners.at(x, qy + 1), __mmask8(live >> 8), ids);
@@ -141,7 +192,6 @@ bool depthPassAvx512(const DepthTriangle&, const TileRect&, const DepthState&, c
                      uint32_t, uint64_t&) {
   return false;
 }
-
 #endif
 
 }  // namespace texel::raster
