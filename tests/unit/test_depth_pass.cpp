@@ -21,7 +21,7 @@ struct LevelGuard {  // restores the SIMD level the test started with
   ~LevelGuard() { simd::setLevel(saved); }
 };
 
-constexpr int kW = 200, kH = 150;  // the depth buffer: the tiles below lie inside it
+constexpr int kW = 200, kH = 151;  // the depth buffer (an odd height: its last row has no quad row above)
 
 // Triangle t set up over the whole buffer as draw() would (no culling), false if it has no area.
 bool setUp(const setup::WindowVertex v[3], setup::Triangle<0>& t) {
@@ -79,7 +79,7 @@ TEST(DepthPass, StampsGiveTheQuadWalksDepthsOwnersAndCounts) {
   LevelGuard guard;
   const TileRect tiles[] = {
       {64, 64, 128, 128},  // a whole tile
-      {128, 128, 192, 150},  // cut by the buffer's top
+      {128, 128, 192, 151},  // cut by the buffer's top, in the middle of a quad
       {13, 7, 64, 64},     // cut by an odd scissor on its left and bottom
       {64, 0, 101, 63},    // and on its right and top
   };
