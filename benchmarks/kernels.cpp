@@ -1,14 +1,17 @@
 // Google Benchmark suite of texel's hot kernels: the edge walk (rasterizer), triangle
-// set-up, the vertex stage, and the sampler per filter mode and format, each on the SIMD
+// set-up, hidden-surface removal's depth pass, the vertex stage, and the sampler per filter mode and format, each on the SIMD
 // level TEXEL_SIMD selects (the default: the best the CPU has).
 //
 //   build/bin/texel_benchmarks [--benchmark_filter=Sample]
 // Figures, not tests: nothing here fails because the machine is slow.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <memory>
 #include <random>
 #include <vector>
 
+#include "texel/pipeline/depth_pass.hpp"
 #include "texel/pipeline/draw.hpp"
 #include "texel/pipeline/simd.hpp"
 #include "texel/texture/sample.hpp"
@@ -71,6 +74,45 @@ void BM_Setup(benchmark::State& state) {
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(v.size() / 3));
 }
 BENCHMARK(BM_Setup);
+
+// --- hidden-surface removal's depth pass: one 64x64 tile, many small triangles -----------------
+// Arg 0: the portable quad walk (the AVX2 level), 1: the AVX-512 stamps (where the CPU has
+// them). Triangles of about `cubes`' size (some 100 pixels) stacked over the tile, 40 deep.
+void BM_DepthPass(benchmark::State& state) {
+  const simd::Level saved = simd::active();
+  const simd::Level level = state.range(0) ? simd::Level::AVX512 : simd::Level::AVX2;
+  if (simd::setLevel(level) != level) {
+    simd::setLevel(saved);
+    state.SkipWithError("this CPU lacks that SIMD level");
+    return;
+  }
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::vector<setup::Triangle<0>> bin;
+  while (bin.size() < 1600) {
+    const float cx = 64.0f * u(rng), cy = 64.0f * u(rng), z = u(rng);
+    setup::WindowVertex v[3];
+    for (auto& w : v) w = {cx + 16.0f * (u(rng) - 0.5f), cy + 16.0f * (u(rng) - 0.5f), z, 1.0f, nullptr};
+    setup::Triangle<0> t;
+    if (setup::triangle<0>(v[0], v[1], v[2], nullptr, CullFace::None, FrontFace::CCW, 0, 0, 64, 64, t) ==
+        setup::Result::Kept)
+      bin.push_back(t);
+  }
+  std::vector<float> depth(64 * 64);
+  const raster::PixelTarget target{nullptr, depth.data(), 64, 0, 0, 63};
+  const raster::TileRect r{0, 0, 64, 64};
+  const DepthState test{true, DepthFunc::Less, true};
+  auto owners = std::make_unique<raster::TileOwners>(r);
+  uint64_t quads = 0;
+  for (auto _ : state) {
+    std::fill(depth.begin(), depth.end(), 1.0f);
+    for (size_t k = 0; k < bin.size(); ++k) quads += raster::depthPass(bin[k], r, test, target, *owners, uint32_t(k));
+  }
+  benchmark::DoNotOptimize(quads);
+  simd::setLevel(saved);
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(bin.size()));  // triangles
+}
+BENCHMARK(BM_DepthPass)->Arg(0)->Arg(1);
 
 // --- the vertex stage: fetch (float attributes) and a transform ----------------------------
 void BM_VertexStage(benchmark::State& state) {
