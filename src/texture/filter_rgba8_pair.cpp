@@ -2,8 +2,9 @@
 // filter_rgba8.hpp, trilinearQuadPair and trilinearQuadPairCube). Sixteen lanes to a 512-bit
 // register: lane 4 m + k is lane k of the quad on level m of `levels` (quad 0's lower and
 // upper level, then quad 1's), so that the coordinate arithmetic, the wrap or the face's
-// texel offset, the gathers' addresses and the Q15 filter run once for both quads, each lane
-// exactly as trilinearQuad's or trilinearQuadCube's kernel computes it. Compiled with
+// texel offset and the Q15 filter run once for both quads, each lane exactly as
+// trilinearQuad's or trilinearQuadCube's kernel computes it; the texels are loaded lane by
+// lane (loadTexelPairs, loadTexels16), which this core does faster than it gathers. Compiled with
 // -ffp-contract=off, like filter_rgba8.cpp, so that no multiply-add is fused.
 #include "filter_rgba8.hpp"
 
@@ -68,14 +69,19 @@ namespace {
   return _mm512_add_ps(_mm512_mul_ps(weightLower, lower), _mm512_mul_ps(weightUpper, upper));
 }
 
-// The 64-bit addresses of texel offsets o (in texels) of lanes 0-7 (half 0) or 8-15 (half 1),
-// each lane's on its own level's texels.
-[[gnu::always_inline]] TEXEL_AVX512 inline __m512i addresses(__m512i base, __m256i o) {
-  return _mm512_add_epi64(base, _mm512_slli_epi64(_mm512_cvtepu32_epi64(o), 2));
+// The texels at offsets o[k] of level `level`, four lanes.
+[[gnu::always_inline]] TEXEL_AVX512 inline __m128i loadTexels4(const uint32_t* level, const uint32_t o[4]) {
+  return _mm_setr_epi32(int(level[o[0]]), int(level[o[1]]), int(level[o[2]]), int(level[o[3]]));
 }
-[[gnu::always_inline]] TEXEL_AVX512 inline __m512i gatherTexels(__m512i baseLow, __m512i baseHigh, __m512i o) {
-  const __m256i low = _mm512_i64gather_epi32(addresses(baseLow, _mm512_castsi512_si256(o)), nullptr, 1);
-  const __m256i high = _mm512_i64gather_epi32(addresses(baseHigh, _mm512_extracti64x4_epi64(o, 1)), nullptr, 1);
+// Each lane's texel at its offset o (in texels, lanes 4 m .. 4 m + 3 on texels[m]), loaded one
+// by one rather than gathered (see loadTexelPairs8).
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512i loadTexels16(const uint32_t* const texels[4], __m512i o) {
+  alignas(64) uint32_t k[16];
+  _mm512_store_si512(k, o);
+  const __m256i low = _mm256_inserti128_si256(_mm256_castsi128_si256(loadTexels4(texels[0], k)),
+                                              loadTexels4(texels[1], k + 4), 1);
+  const __m256i high = _mm256_inserti128_si256(_mm256_castsi128_si256(loadTexels4(texels[2], k + 8)),
+                                               loadTexels4(texels[3], k + 12), 1);
   return _mm512_inserti64x4(_mm512_castsi256_si512(low), high, 1);
 }
 
@@ -110,7 +116,7 @@ namespace {
 // Each lane's two texels (i0, j) and (i0 + 1, j), neighbours in memory, of the rows at
 // offsets row0 and row1 (in texels, from each lane's level: lanes 4 m .. 4 m + 3 on
 // texels[m]): t00, t10 from row0, t01, t11 from row1. One 64-bit element brings both texels.
-[[gnu::always_inline]] TEXEL_AVX512 inline void gatherTexelPairs(const uint32_t* const texels[4], __m512i row0,
+[[gnu::always_inline]] TEXEL_AVX512 inline void loadTexelPairs(const uint32_t* const texels[4], __m512i row0,
                                                                  __m512i row1, __m512i& t00, __m512i& t10,
                                                                  __m512i& t01, __m512i& t11) {
   alignas(64) uint32_t o[32];
@@ -161,16 +167,6 @@ namespace {
     storeQuarters(low, kLowLanes, lanes, out);
     storeQuarters(high, kHighLanes, lanes, out);
   }
-}
-
-// Each level's texels' address, in the lanes of the gathers' halves: lanes 0-7 read levels 0
-// and 1, lanes 8-15 levels 2 and 3.
-[[gnu::always_inline]] TEXEL_AVX512 inline void levelBases(const uint32_t* const texels[4], __m512i& low,
-                                                           __m512i& high) {
-  long long p[4];
-  for (int m = 0; m < 4; ++m) p[m] = static_cast<long long>(reinterpret_cast<uintptr_t>(texels[m]));
-  low = _mm512_setr_epi64(p[0], p[0], p[0], p[0], p[1], p[1], p[1], p[1]);
-  high = _mm512_setr_epi64(p[2], p[2], p[2], p[2], p[3], p[3], p[3], p[3]);
 }
 
 // The lanes that run, as a mask of the sixteen: quad 0's lanes (bits 0-3 of lanes) on levels
@@ -297,14 +293,12 @@ template <bool RepeatPow2>
   const uint32_t* const texels[4] = {levels[0].texels, levels[1].texels, levels[2].texels, levels[3].texels};
   __m512i t00, t10, t01, t11;
   if (_mm512_cmpeq_epi32_mask(ib, _mm512_add_epi32(ia, ones)) == 0xffff) {  // no lane wraps between its texels
-    gatherTexelPairs(texels, _mm512_add_epi32(ra, ia), _mm512_add_epi32(rb, ia), t00, t10, t01, t11);
+    loadTexelPairs(texels, _mm512_add_epi32(ra, ia), _mm512_add_epi32(rb, ia), t00, t10, t01, t11);
   } else {
-    __m512i baseLow, baseHigh;
-    levelBases(texels, baseLow, baseHigh);
-    t00 = gatherTexels(baseLow, baseHigh, _mm512_add_epi32(ra, ia));
-    t10 = gatherTexels(baseLow, baseHigh, _mm512_add_epi32(ra, ib));
-    t01 = gatherTexels(baseLow, baseHigh, _mm512_add_epi32(rb, ia));
-    t11 = gatherTexels(baseLow, baseHigh, _mm512_add_epi32(rb, ib));
+    t00 = loadTexels16(texels, _mm512_add_epi32(ra, ia));
+    t10 = loadTexels16(texels, _mm512_add_epi32(ra, ib));
+    t01 = loadTexels16(texels, _mm512_add_epi32(rb, ia));
+    t11 = loadTexels16(texels, _mm512_add_epi32(rb, ib));
   }
   // Eq. 8.13's weights: quad 0's in the first half of q15Blend's results, quad 1's in the second.
   const __m512 upper = _mm512_setr_ps(weight[0], weight[0], weight[0], weight[0], weight[0], weight[0], weight[0],
@@ -354,7 +348,7 @@ TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], co
   const __m512i index01 = _mm512_maskz_mov_epi32(__mmask16(running), _mm512_add_epi32(index00, n));
   const uint32_t* const texels[4] = {levels[0].texels, levels[1].texels, levels[2].texels, levels[3].texels};
   __m512i t00, t10, t01, t11;
-  gatherTexelPairs(texels, index00, index01, t00, t10, t01, t11);
+  loadTexelPairs(texels, index00, index01, t00, t10, t01, t11);
   // Eq. 8.13's weights, each lane's own: q15Blend's low results are lanes 0, 1, 4, 5, its high
   // ones lanes 2, 3, 6, 7, each over its four channels.
   const __m512 w = _mm512_insertf32x4(_mm512_castps128_ps512(_mm_loadu_ps(quads[0].weight)),
