@@ -77,12 +77,6 @@ struct StampEdges {
   return true;
 }
 
-// The edge functions at the centre of pixel (x, y) (edgesAt).
-inline void edgesAt(const DepthTriangle& t, int x, int y, int64_t e[3]) {
-  const int64_t px = int64_t(x) * setup::kOne + setup::kHalf, py = int64_t(y) * setup::kOne + setup::kHalf;
-  for (int i = 0; i < 3; ++i) e[i] = t.A[i] * px + t.B[i] * py + t.C[i];
-}
-
 // Which rows of the quad row at qy lie inside the tile: bit 0 the bottom one, bit 1 the top.
 inline unsigned rowsInside(const TileRect& r, int qy) {
   return unsigned(qy >= r.y0 && qy < r.y1) | unsigned(qy + 1 >= r.y0 && qy + 1 < r.y1) << 1;

@@ -104,20 +104,26 @@ template <class Shader>
 concept HasQuadForm = requires(const typename Shader::Uniforms& u, QuadFragment<typename Shader::Varyings>& q,
                                vec4* colors) { Shader::fragmentQuad(u, q, colors); };
 // A triangle's interpolation planes with each value already in all four lanes: made once per
-// triangle and tile, used by every quad.
+// triangle and tile, used by every quad. DepthPlanes is the depth plane alone, what QuadDepth
+// and the depth pass (depth_pass.hpp) read.
+struct DepthPlanes {
+  Lanes4 invArea, z0, dz1, dz2;
+
+  template <int N>
+  static DepthPlanes of(const setup::Triangle<N>& t) {
+    return {Lanes4::splat(t.invArea), Lanes4::splat(t.z0), Lanes4::splat(t.dz1), Lanes4::splat(t.dz2)};
+  }
+};
 template <int N>
-struct LanePlanes {
-  Lanes4 invArea, z0, dz1, dz2, invW0, invW1, invW2;
+struct LanePlanes : DepthPlanes {
+  Lanes4 invW0, invW1, invW2;
   Lanes4 a0[N > 0 ? N : 1], d1[N > 0 ? N : 1], d2[N > 0 ? N : 1];  // a0 holds a flat varying's value
 
   template <class Shader>
   static LanePlanes of(const setup::Triangle<N>& t) {
     static constexpr auto kQualifiers = shaderQualifiers<Shader>();
     LanePlanes p;
-    p.invArea = Lanes4::splat(t.invArea);
-    p.z0 = Lanes4::splat(t.z0);
-    p.dz1 = Lanes4::splat(t.dz1);
-    p.dz2 = Lanes4::splat(t.dz2);
+    static_cast<DepthPlanes&>(p) = DepthPlanes::of(t);
     p.invW0 = Lanes4::splat(t.invW[0]);
     p.invW1 = Lanes4::splat(t.invW[1]);
     p.invW2 = Lanes4::splat(t.invW[2]);
@@ -128,16 +134,6 @@ struct LanePlanes {
       p.d2[k] = Lanes4::splat(t.d2[size_t(k)]);
     }
     return p;
-  }
-};
-
-// The depth plane alone (LanePlanes' first four), for the depth pass (depth_pass.hpp).
-struct DepthPlanes {
-  Lanes4 invArea, z0, dz1, dz2;
-
-  template <int N>
-  static DepthPlanes of(const setup::Triangle<N>& t) {
-    return {Lanes4::splat(t.invArea), Lanes4::splat(t.z0), Lanes4::splat(t.dz1), Lanes4::splat(t.dz2)};
   }
 };
 
@@ -154,9 +150,10 @@ void writeLanes(T* const rows[2], const T v[4], unsigned lanes) {
     if (lanes & (1u << l)) rows[l >> 1][l & 1] = v[l];
 }
 
-// The edge functions at the centre of the pixel (x, y), exactly (integers).
-template <int N>
-void edgesAt(const setup::Triangle<N>& t, int x, int y, int64_t e[3]) {
+// The edge functions at the centre of the pixel (x, y), exactly (integers), of a triangle's
+// edges t.A, t.B, t.C (setup::Triangle, DepthTriangle).
+template <class Edges>
+void edgesAt(const Edges& t, int x, int y, int64_t e[3]) {
   const int64_t px = int64_t(x) * setup::kOne + setup::kHalf, py = int64_t(y) * setup::kOne + setup::kHalf;
   for (int i = 0; i < 3; ++i) e[i] = t.A[size_t(i)] * px + t.B[size_t(i)] * py + t.C[size_t(i)];
 }
@@ -196,12 +193,11 @@ struct EdgeSteps {
 };
 
 // The screen-space barycentrics l1, l2 of a quad's four lanes and their window depth, from
-// the edge functions e at lane 2; planes: LanePlanes or DepthPlanes.
+// the edge functions e at lane 2.
 struct QuadDepth {
   Lanes4 l1, l2, z;
 
-  template <class Planes>
-  static QuadDepth of(const Planes& planes, const int64_t e[3], const EdgeSteps& s) {
+  static QuadDepth of(const DepthPlanes& planes, const int64_t e[3], const EdgeSteps& s) {
     QuadDepth d;
     if (s.below2p51) {  // the common case: the same floats, converted two lanes at a time
       d.l1 = Lanes4::fromInt64Below2p51(e[1], s.lanes1) * planes.invArea;
