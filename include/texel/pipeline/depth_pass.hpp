@@ -9,8 +9,9 @@
 // edge functions exactly in 64-bit lanes, the coverage test E_i >= bias_i,
 // l_i = float(E_i) * invArea (cvtqq2ps rounds as cvtsi2ss does),
 // z = clamp01((z0 + l1 dz1) + l2 dz2) and the comparison as masks, the loads and stores of
-// depth and owners masked: some 60 instructions a stamp where the quad walk took about 250 a
-// quad (`cubes`, whose depth pass was 40 % of its frame: 55 -> 42 ms at one thread). A pixel's
+// depth and owners masked: some 55 instructions an empty stamp and 120 a covered one (four
+// quads), where the quad walk took about 250 a quad (`cubes`, whose depth pass was 40 % of
+// its frame: 55 -> 42 ms at one thread). A pixel's
 // depth and owner depend only on that pixel, so the grouping changes nothing. (The forward
 // path's walk on the same stamps, each quad's values handed on to its interpolation, measured
 // no faster: for large triangles the walk's spans already skip the edge tests.)
