@@ -125,7 +125,7 @@ struct Stamp {
   return lanes & depthPasses16(depth.func, z, stored);
 }
 
-// The stamp's quads with a lane in `lanes`: bit j for quad j (bits 2j, 2j + 1 of either row).
+// The stamp's quads with a lane in `lanes`: bit 2j for quad j (lanes 2j, 2j + 1 of either row).
 inline unsigned quadsOf(unsigned lanes) {
   const unsigned either = (lanes | lanes >> 8) & 0xffu;
   return (either | either >> 1) & 0x55u;
