@@ -233,6 +233,43 @@ void BM_Sample2DPair(benchmark::State& state) {
 }
 BENCHMARK(BM_Sample2DPair)->Arg(0)->Arg(1);
 
+// A height map's three lookups a quad, as Blinn's bump mapping makes them (uv, uv + (D, 0),
+// uv + (0, D), D one texel): R8, trilinear, GL_REPEAT, each quad magnified (arg 1 = 0: a
+// quarter of a texel a pixel, the bench scene's common case, GL_LINEAR on the base level) or
+// minified (1: 1.6 texels a pixel, two levels blended); three textureQuad calls (arg 0 = 0) or
+// one textureQuads batch of three (1: the magnified quads' twelve lanes in one AVX-512 kernel,
+// the minified in the pair kernel and the quad kernel). Counts lookups.
+void BM_Sample2DBatch(benchmark::State& state) {
+  const Texture2D tex = makeTexture(InternalFormat::R8, 512);
+  const SamplerState s = makeSampler(2);
+  const float D = 1.0f / 512.0f, scale = state.range(1) ? 1.6f : 0.25f;
+  const vec2 dx = vec2(0.9f, 0.3f) * (scale * D), dy = vec2(-0.3f, 0.9f) * (scale * D);
+  const bool batch = state.range(0) != 0;
+  for (auto _ : state) {
+    vec4 sum(0);
+    for (int q = 0; q < 1024; ++q) {
+      const vec2 p(float(q) * 0.0137f, float(q) * 0.0071f);
+      vec2 c[12];
+      for (int k = 0; k < 3; ++k) {
+        const vec2 o = p + (k == 1 ? vec2(D, 0) : k == 2 ? vec2(0, D) : vec2(0));
+        c[4 * k] = o, c[4 * k + 1] = o + dx, c[4 * k + 2] = o - dy, c[4 * k + 3] = o + dx - dy;
+      }
+      vec4 out[12];
+      if (batch) {
+        textureQuads(tex, s, c, 3, 0.0f, out);
+      } else {
+        for (int k = 0; k < 3; ++k) textureQuad(tex, s, c + 4 * k, 0.0f, out + 4 * k);
+      }
+      for (const vec4& o : out) sum += o;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * 1024 * 12);
+  state.SetLabel(std::string(batch ? "batch of 3 " : "3 quads ") + (state.range(1) ? "minified " : "magnified ") +
+                 simd::name(simd::active()));
+}
+BENCHMARK(BM_Sample2DBatch)->ArgsProduct({{0, 1}, {0, 1}});
+
 // One lane at a time (textureGrad), the reference the quad path must equal.
 void BM_Sample2DPerLane(benchmark::State& state) {
   const Texture2D tex = makeTexture(InternalFormat::RGBA8);

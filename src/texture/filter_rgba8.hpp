@@ -162,13 +162,38 @@ bool trilinearQuadPairAvx512(const LevelRgba8 levels[4], const float weight[2], 
 bool trilinearQuadPairWrapAvx512(const LevelRgba8 levels[4], Wrap s, Wrap t, const float weight[2], const vec2 c[8],
                                  unsigned lanes, vec4 out[8]);
 
-inline bool trilinearQuadPair(const LevelRgba8 levels[4], const QuadWrap& wrap, const float weight[2],
-                              const vec2 c[8], unsigned lanes, vec4 out[8]) {
+[[gnu::always_inline]] inline bool trilinearQuadPair(const LevelRgba8 levels[4], const QuadWrap& wrap,
+                                                    const float weight[2], const vec2 c[8], unsigned lanes,
+                                                    vec4 out[8]) {
 #if defined(__x86_64__)
   if (simd::active() == simd::Level::AVX512) {
     if (wrap.repeatPow2) return trilinearQuadPairAvx512(levels, weight, c, lanes, out);
     if (wrap.s != Wrap::ClampToBorder && wrap.t != Wrap::ClampToBorder)
       return trilinearQuadPairWrapAvx512(levels, wrap.s, wrap.t, weight, c, lanes, out);
+  }
+#endif
+  return false;
+}
+
+// GL_LINEAR on one level for `count` quads at once (1 to 4): quad q (lanes c[4q .. 4q + 3], bits
+// 4q .. 4q + 3 of `lanes`) on `level`. out[4q + k] is exactly what bilinearQuad(level, any
+// channel count, wrap, c + 4q, ...) gives lane k (a format of fewer channels filters to the
+// same bits on all four), all sixteen footprints in 512-bit registers (filter_rgba8_pair.cpp):
+// a shader's several lookups of one quad (a height map's at uv and one texel beside it) or a
+// pair's magnified quads. In every wrap mode but GL_CLAMP_TO_BORDER (GL_REPEAT on sides that
+// are powers of two in a kernel of its own), and only with AVX-512; returns false (nothing
+// written) otherwise, or where bilinearQuad would return false for any quad.
+bool bilinearQuadBatchAvx512(LevelRgba8 level, const vec2* c, int count, unsigned lanes, vec4* out);
+bool bilinearQuadBatchWrapAvx512(LevelRgba8 level, Wrap s, Wrap t, const vec2* c, int count, unsigned lanes,
+                                 vec4* out);
+
+[[gnu::always_inline]] inline bool bilinearQuadBatch(LevelRgba8 level, const QuadWrap& wrap, const vec2* c,
+                                                    int count, unsigned lanes, vec4* out) {
+#if defined(__x86_64__)
+  if (simd::active() == simd::Level::AVX512) {
+    if (wrap.repeatPow2) return bilinearQuadBatchAvx512(level, c, count, lanes, out);
+    if (wrap.s != Wrap::ClampToBorder && wrap.t != Wrap::ClampToBorder)
+      return bilinearQuadBatchWrapAvx512(level, wrap.s, wrap.t, c, count, lanes, out);
   }
 #endif
   return false;

@@ -135,6 +135,23 @@ namespace {
   t11 = _mm512_permutex2var_epi32(r1Low, odds, r1High);
 }
 
+// Eq. 8.11 in Q15 on the sixteen footprints' texels t00, t10, t01, t11 and fractions a, b, each
+// 128-bit quarter of a texel register one level (or quad): sumLow holds each quarter's
+// footprints 0 and 1, sumHigh its footprints 2 and 3, four 16-bit channels each.
+[[gnu::always_inline]] TEXEL_AVX512 inline void filterQ15(__m512i t00, __m512i t10, __m512i t01, __m512i t11,
+                                                          __m512 a, __m512 b, __m512i& sumLow, __m512i& sumHigh) {
+  const __m512i spreadLow = _mm512_broadcast_i32x4(_mm_setr_epi8(0, 1, 0, 1, 0, 1, 0, 1, 4, 5, 4, 5, 4, 5, 4, 5));
+  const __m512i spreadHigh =
+      _mm512_broadcast_i32x4(_mm_setr_epi8(8, 9, 8, 9, 8, 9, 8, 9, 12, 13, 12, 13, 12, 13, 12, 13));
+  const __m512 scale = _mm512_set1_ps(32768.0f);
+  const __m512i wa = _mm512_cvttps_epi32(_mm512_mul_ps(a, scale)), wb = _mm512_cvttps_epi32(_mm512_mul_ps(b, scale));
+  const __m512i faLow = _mm512_shuffle_epi8(wa, spreadLow), faHigh = _mm512_shuffle_epi8(wa, spreadHigh);
+  sumLow = lerpQ15(lerpQ15(q15Low(t00), q15Low(t10), faLow), lerpQ15(q15Low(t01), q15Low(t11), faLow),
+                   _mm512_shuffle_epi8(wb, spreadLow));
+  sumHigh = lerpQ15(lerpQ15(q15High(t00), q15High(t10), faHigh), lerpQ15(q15High(t01), q15High(t11), faHigh),
+                    _mm512_shuffle_epi8(wb, spreadHigh));
+}
+
 // The sixteen footprints' texels t00, t10, t01, t11 and fractions a, b filtered (eq. 8.11, in
 // Q15) and blended (eq. 8.13) into out. Each 128-bit quarter of a texel register is one level;
 // "low" holds footprints 0 and 1 of the level, "high" footprints 2 and 3, each fraction spread
@@ -143,17 +160,8 @@ namespace {
 [[gnu::always_inline]] TEXEL_AVX512 inline void filterAndStore(__m512i t00, __m512i t10, __m512i t01, __m512i t11,
                                                                __m512 a, __m512 b, __m512 upperLow,
                                                                __m512 upperHigh, unsigned lanes, vec4 out[8]) {
-  const __m512i spreadLow = _mm512_broadcast_i32x4(_mm_setr_epi8(0, 1, 0, 1, 0, 1, 0, 1, 4, 5, 4, 5, 4, 5, 4, 5));
-  const __m512i spreadHigh =
-      _mm512_broadcast_i32x4(_mm_setr_epi8(8, 9, 8, 9, 8, 9, 8, 9, 12, 13, 12, 13, 12, 13, 12, 13));
-  const __m512 scale = _mm512_set1_ps(32768.0f);
-  const __m512i wa = _mm512_cvttps_epi32(_mm512_mul_ps(a, scale)), wb = _mm512_cvttps_epi32(_mm512_mul_ps(b, scale));
-  const __m512i faLow = _mm512_shuffle_epi8(wa, spreadLow), faHigh = _mm512_shuffle_epi8(wa, spreadHigh);
-  const __m512i sumLow = lerpQ15(lerpQ15(q15Low(t00), q15Low(t10), faLow), lerpQ15(q15Low(t01), q15Low(t11), faLow),
-                                 _mm512_shuffle_epi8(wb, spreadLow));
-  const __m512i sumHigh =
-      lerpQ15(lerpQ15(q15High(t00), q15High(t10), faHigh), lerpQ15(q15High(t01), q15High(t11), faHigh),
-              _mm512_shuffle_epi8(wb, spreadHigh));
+  __m512i sumLow, sumHigh;
+  filterQ15(t00, t10, t01, t11, a, b, sumLow, sumHigh);
   const __m512 one = _mm512_set1_ps(1.0f);
   const __m512 low = q15Blend(sumLow, _mm512_sub_ps(one, upperLow), upperLow);
   const __m512 high = q15Blend(sumHigh, _mm512_sub_ps(one, upperHigh), upperHigh);
@@ -242,18 +250,15 @@ struct WrapAxis16 {
   }
 }
 
-// The pair's sixteen footprints filtered and blended: GL_REPEAT on sides that are powers of
-// two (RepeatPow2: masks and shifts), or in the modes s and t (WrapAxis16; not
-// GL_CLAMP_TO_BORDER).
+// The sixteen footprints of texel coordinates (cx, cy), lane 4 m + k on levels[m]: their texels
+// t00, t10, t01, t11 and fractions a, b, exactly as trilinearQuad's kernel computes each lane's.
+// GL_REPEAT on sides that are powers of two (RepeatPow2: masks and shifts), or in the modes s
+// and t (WrapAxis16; not GL_CLAMP_TO_BORDER). Returns false (nothing set) where a lane in
+// `running` is outside the kernel's range.
 template <bool RepeatPow2>
-[[gnu::always_inline]] TEXEL_AVX512 inline bool trilinearPair(const LevelRgba8 levels[4], Wrap s, Wrap t,
-                                                              const float weight[2], const vec2 c[8], unsigned lanes,
-                                                              vec4 out[8]) {
-  // Each lane's coordinate: lanes 4 m + k take quad (m / 2)'s c[k].
-  const __m512 xy = _mm512_loadu_ps(&c[0].x);  // x0 y0 x1 y1 ... x7 y7
-  const __m512i xIndex = _mm512_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6, 8, 10, 12, 14, 8, 10, 12, 14);
-  const __m512 cx = _mm512_permutexvar_ps(xIndex, xy);
-  const __m512 cy = _mm512_permutexvar_ps(_mm512_add_epi32(xIndex, _mm512_set1_epi32(1)), xy);
+[[gnu::always_inline]] TEXEL_AVX512 inline bool footprints16(const LevelRgba8 levels[4], Wrap s, Wrap t, __m512 cx,
+                                                             __m512 cy, unsigned running, __m512i& t00, __m512i& t10,
+                                                             __m512i& t01, __m512i& t11, __m512& a, __m512& b) {
   const int widths[4] = {levels[0].width, levels[1].width, levels[2].width, levels[3].width};
   const int heights[4] = {levels[0].height, levels[1].height, levels[2].height, levels[3].height};
   const __m512i width = perLevel(widths[0], widths[1], widths[2], widths[3]);
@@ -261,10 +266,8 @@ template <bool RepeatPow2>
   const __m512 half = _mm512_set1_ps(0.5f);
   __m512 x = _mm512_sub_ps(_mm512_mul_ps(cx, _mm512_cvtepi32_ps(width)), half);
   __m512 y = _mm512_sub_ps(_mm512_mul_ps(cy, _mm512_cvtepi32_ps(height)), half);
-  const unsigned running = runningLanes(lanes);
   __m512i ia, ib, ja, jb, ra, rb;
   __m512i i0, j0;
-  __m512 a, b;
   const __m512i ones = _mm512_set1_epi32(1);
   if constexpr (RepeatPow2) {
     if (!inRange(x, y, running, 1073741824.0f)) return false;
@@ -291,7 +294,6 @@ template <bool RepeatPow2>
     ra = _mm512_mullo_epi32(ja, width), rb = _mm512_mullo_epi32(jb, width);
   }
   const uint32_t* const texels[4] = {levels[0].texels, levels[1].texels, levels[2].texels, levels[3].texels};
-  __m512i t00, t10, t01, t11;
   if (_mm512_cmpeq_epi32_mask(ib, _mm512_add_epi32(ia, ones)) == 0xffff) {  // no lane wraps between its texels
     loadTexelPairs(texels, _mm512_add_epi32(ra, ia), _mm512_add_epi32(rb, ia), t00, t10, t01, t11);
   } else {
@@ -300,11 +302,66 @@ template <bool RepeatPow2>
     t01 = loadTexels16(texels, _mm512_add_epi32(rb, ia));
     t11 = loadTexels16(texels, _mm512_add_epi32(rb, ib));
   }
+  return true;
+}
+
+// The pair's sixteen footprints filtered and blended: quad q's on levels 2 q and 2 q + 1.
+template <bool RepeatPow2>
+[[gnu::always_inline]] TEXEL_AVX512 inline bool trilinearPair(const LevelRgba8 levels[4], Wrap s, Wrap t,
+                                                              const float weight[2], const vec2 c[8], unsigned lanes,
+                                                              vec4 out[8]) {
+  // Each lane's coordinate: lanes 4 m + k take quad (m / 2)'s c[k].
+  const __m512 xy = _mm512_loadu_ps(&c[0].x);  // x0 y0 x1 y1 ... x7 y7
+  const __m512i xIndex = _mm512_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6, 8, 10, 12, 14, 8, 10, 12, 14);
+  const __m512 cx = _mm512_permutexvar_ps(xIndex, xy);
+  const __m512 cy = _mm512_permutexvar_ps(_mm512_add_epi32(xIndex, _mm512_set1_epi32(1)), xy);
+  __m512i t00, t10, t01, t11;
+  __m512 a, b;
+  if (!footprints16<RepeatPow2>(levels, s, t, cx, cy, runningLanes(lanes), t00, t10, t01, t11, a, b)) return false;
   // Eq. 8.13's weights: quad 0's in the first half of q15Blend's results, quad 1's in the second.
   const __m512 upper = _mm512_setr_ps(weight[0], weight[0], weight[0], weight[0], weight[0], weight[0], weight[0],
                                       weight[0], weight[1], weight[1], weight[1], weight[1], weight[1], weight[1],
                                       weight[1], weight[1]);
   filterAndStore(t00, t10, t01, t11, a, b, upper, upper, lanes, out);
+  return true;
+}
+
+// GL_LINEAR on one level for `count` quads (1 to 4), lane 4 m + k being quad m's lane k
+// (bilinearQuadBatch): footprints16 with the level in every quarter, then eq. 8.11's Q15 sum
+// as floats, each lane's own, as bilinearQuad's kernel gives them.
+template <bool RepeatPow2>
+[[gnu::always_inline]] TEXEL_AVX512 inline bool bilinearBatch(LevelRgba8 level, Wrap s, Wrap t, const vec2* c,
+                                                              int count, unsigned lanes, vec4* out) {
+  // The coordinates of the quads there are (masked loads: c has 4 count elements).
+  const __m512 xy0 = _mm512_maskz_loadu_ps(count >= 2 ? 0xffff : 0x00ff, &c[0].x);  // quads 0, 1
+  const __m512 xy1 = _mm512_maskz_loadu_ps(count == 4 ? 0xffff : count == 3 ? 0x00ff : 0, &c[8].x);  // 2, 3
+  const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+  const __m512 cx = _mm512_permutex2var_ps(xy0, evens, xy1);
+  const __m512 cy = _mm512_permutex2var_ps(xy0, _mm512_add_epi32(evens, _mm512_set1_epi32(1)), xy1);
+  const LevelRgba8 levels[4] = {level, level, level, level};
+  lanes &= count == 4 ? 0xffffu : (1u << (4 * count)) - 1;
+  __m512i t00, t10, t01, t11;
+  __m512 a, b;
+  if (!footprints16<RepeatPow2>(levels, s, t, cx, cy, lanes, t00, t10, t01, t11, a, b)) return false;
+  __m512i sumLow, sumHigh;
+  filterQ15(t00, t10, t01, t11, a, b, sumLow, sumHigh);
+  // As floats: quarters 0, 1 of sumLow are lanes 0, 1 and 4, 5; quarters 2, 3 lanes 8, 9 and
+  // 12, 13; sumHigh's the lanes after each. Each lane's vec4 stored where it runs.
+  const __m512 lanesOf[4] = {
+      q15ToFloat(_mm512_castsi512_si256(sumLow)), q15ToFloat(_mm512_extracti64x4_epi64(sumLow, 1)),
+      q15ToFloat(_mm512_castsi512_si256(sumHigh)), q15ToFloat(_mm512_extracti64x4_epi64(sumHigh, 1))};
+  static constexpr int kFirstLane[4][2] = {{0, 4}, {8, 12}, {2, 6}, {10, 14}};
+  for (int i = 0; i < 4; ++i)
+    for (int h = 0; h < 2; ++h) {
+      const int lane = kFirstLane[i][h];
+      const unsigned two = (lanes >> lane) & 3u;
+      const __m256 v = h ? _mm512_extractf32x8_ps(lanesOf[i], 1) : _mm512_castps512_ps256(lanesOf[i]);
+      if (two == 3u) {
+        _mm256_storeu_ps(&out[lane].x, v);
+      } else if (two != 0u) {
+        _mm256_mask_storeu_ps(&out[lane].x, __mmask8(two & 1u ? 0x0f : 0xf0), v);
+      }
+    }
   return true;
 }
 
@@ -317,6 +374,14 @@ TEXEL_AVX512 bool trilinearQuadPairAvx512(const LevelRgba8 levels[4], const floa
 TEXEL_AVX512 bool trilinearQuadPairWrapAvx512(const LevelRgba8 levels[4], Wrap s, Wrap t, const float weight[2],
                                               const vec2 c[8], unsigned lanes, vec4 out[8]) {
   return trilinearPair<false>(levels, s, t, weight, c, lanes, out);
+}
+
+TEXEL_AVX512 bool bilinearQuadBatchAvx512(LevelRgba8 level, const vec2* c, int count, unsigned lanes, vec4* out) {
+  return bilinearBatch<true>(level, Wrap::Repeat, Wrap::Repeat, c, count, lanes, out);
+}
+TEXEL_AVX512 bool bilinearQuadBatchWrapAvx512(LevelRgba8 level, Wrap s, Wrap t, const vec2* c, int count,
+                                              unsigned lanes, vec4* out) {
+  return bilinearBatch<false>(level, s, t, c, count, lanes, out);
 }
 
 TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], const CubeQuadLanes quads[2],
@@ -369,6 +434,8 @@ bool trilinearQuadPairAvx512(const LevelRgba8*, const float*, const vec2*, unsig
 bool trilinearQuadPairWrapAvx512(const LevelRgba8*, Wrap, Wrap, const float*, const vec2*, unsigned, vec4*) {
   return false;
 }
+bool bilinearQuadBatchAvx512(LevelRgba8, const vec2*, int, unsigned, vec4*) { return false; }
+bool bilinearQuadBatchWrapAvx512(LevelRgba8, Wrap, Wrap, const vec2*, int, unsigned, vec4*) { return false; }
 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) {
   return false;
 }

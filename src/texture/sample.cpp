@@ -4,9 +4,11 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <string>
 #include <type_traits>
 
 #include "filter_rgba8.hpp"
+#include "texel/error.hpp"
 #include "texel/pipeline/quad_lanes.hpp"
 #include "texel/texture/cube.hpp"
 #include "texel/texture/wrap.hpp"
@@ -513,38 +515,54 @@ struct QuadLevels {
   return levelsAt(tex, std::clamp(lambda, s.minLod, s.maxLod));
 }
 
-// quadLevels of a pair's two quads (c[0..3] and c[4..7]), their lambdas computed side by side
-// on SSE lanes, operation for operation as quadLevels computes each (the same bits): the
-// derivatives' x in one register and y in another, rho^2 as std::max picks it, log2Rho's
-// fastlog2, the bias, the NaN and std::clamp (std::min(std::max(v, lo), hi)). Where a
-// rho^2 is not a positive normal float, or the sampler asks for the exact log2, quadLevels.
-[[gnu::always_inline]] inline void quadLevelsPair(const Texture& tex, const SamplerState& s, const vec2 c[8],
-                                                  float bias, QuadLevels m[2]) {
+#if defined(__SSE2__)
+// quadLevelsBatch's dot(dx, dx), dot(dy, dy) of quads q and r (c[4q ..] and c[4r ..]), the
+// derivatives dPdx = c1 - c0 and dPdy = c0 - c2 scaled by the base level's size: lanes dx, dy
+// of quad q, then of quad r.
+[[gnu::always_inline]] inline __m128 quadLengths2(const vec2* c, int q, int r, __m128 width, __m128 height) {
+  // One coordinate to a load: the shader has just stored them one by one, and a load that
+  // spans two stores waits for both to reach the cache rather than taking their data.
+  auto load2 = [c](int k) { return _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(&c[k].x))); };
+  const __m128 qa = _mm_movelh_ps(load2(4 * q), load2(4 * q + 1));
+  const __m128 qb = _mm_movelh_ps(load2(4 * q + 2), load2(4 * q + 3));
+  const __m128 ra = _mm_movelh_ps(load2(4 * r), load2(4 * r + 1));
+  const __m128 rb = _mm_movelh_ps(load2(4 * r + 2), load2(4 * r + 3));
+  const __m128 c02q = _mm_shuffle_ps(qa, qb, _MM_SHUFFLE(1, 0, 1, 0));  // c0 c2 of quad q
+  const __m128 c02r = _mm_shuffle_ps(ra, rb, _MM_SHUFFLE(1, 0, 1, 0));  // of quad r
+  const __m128 x = _mm_mul_ps(_mm_sub_ps(_mm_shuffle_ps(qa, ra, _MM_SHUFFLE(0, 2, 0, 2)),
+                                         _mm_shuffle_ps(c02q, c02r, _MM_SHUFFLE(2, 0, 2, 0))),
+                              width);
+  const __m128 y = _mm_mul_ps(_mm_sub_ps(_mm_shuffle_ps(qa, ra, _MM_SHUFFLE(1, 3, 1, 3)),
+                                         _mm_shuffle_ps(c02q, c02r, _MM_SHUFFLE(3, 1, 3, 1))),
+                              height);
+  return _mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y));
+}
+#endif
+
+// quadLevels of Count quads (2 to 4; quad q's coordinates c[4q .. 4q + 3]), their lambdas
+// computed side by side on SSE lanes, operation for operation as quadLevels computes each (the
+// same bits): the derivatives' x in one register and y in another, two quads to a register,
+// rho^2 as std::max picks it, log2Rho's fastlog2, the bias, the NaN and std::clamp
+// (std::min(std::max(v, lo), hi)). Where a rho^2 is not a positive normal float, or the sampler
+// asks for the exact log2, quadLevels.
+template <int Count>
+[[gnu::always_inline]] inline void quadLevelsBatch(const Texture& tex, const SamplerState& s, const vec2* c,
+                                                   float bias, QuadLevels m[Count]) {
+  static_assert(Count >= 2 && Count <= 4);
 #if defined(__SSE2__)
   if (s.lodLog2 != LodLog2::Exact) {
     const TextureLevel& b = tex.levelInUse(tex.baseLevel());
-    // One coordinate to a load: the shader has just stored them one by one, and a load that
-    // spans two stores waits for both to reach the cache rather than taking their data.
-    auto load2 = [&](int k) { return _mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(&c[k].x))); };
-    const __m128 q0a = _mm_movelh_ps(load2(0), load2(1)), q0b = _mm_movelh_ps(load2(2), load2(3));  // quad 0
-    const __m128 q1a = _mm_movelh_ps(load2(4), load2(5)), q1b = _mm_movelh_ps(load2(6), load2(7));  // quad 1
-    const __m128 c02q0 = _mm_shuffle_ps(q0a, q0b, _MM_SHUFFLE(1, 0, 1, 0));  // c0 c2 of quad 0
-    const __m128 c02q1 = _mm_shuffle_ps(q1a, q1b, _MM_SHUFFLE(1, 0, 1, 0));  // of quad 1
-    // Lanes: dPdx = c1 - c0 and dPdy = c0 - c2 of quad 0, then of quad 1.
-    const __m128 x = _mm_mul_ps(_mm_sub_ps(_mm_shuffle_ps(q0a, q1a, _MM_SHUFFLE(0, 2, 0, 2)),
-                                           _mm_shuffle_ps(c02q0, c02q1, _MM_SHUFFLE(2, 0, 2, 0))),
-                                _mm_set1_ps(float(b.width)));
-    const __m128 y = _mm_mul_ps(_mm_sub_ps(_mm_shuffle_ps(q0a, q1a, _MM_SHUFFLE(1, 3, 1, 3)),
-                                           _mm_shuffle_ps(c02q0, c02q1, _MM_SHUFFLE(3, 1, 3, 1))),
-                                _mm_set1_ps(float(b.height)));
-    const __m128 lengths2 = _mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y));  // dot(dx, dx), dot(dy, dy), ...
-    // Lanes 0, 1: std::max(dot(dx, dx), dot(dy, dy)) of each quad (dy > dx ? dy : dx).
-    const __m128 rho2 = _mm_max_ps(_mm_shuffle_ps(lengths2, lengths2, _MM_SHUFFLE(3, 1, 3, 1)),
-                                   _mm_shuffle_ps(lengths2, lengths2, _MM_SHUFFLE(2, 0, 2, 0)));
+    const __m128 width = _mm_set1_ps(float(b.width)), height = _mm_set1_ps(float(b.height));
+    const __m128 l01 = quadLengths2(c, 0, 1, width, height);
+    const __m128 l23 = Count == 2 ? l01 : quadLengths2(c, 2, Count == 4 ? 3 : 2, width, height);
+    // Lane q: std::max(dot(dx, dx), dot(dy, dy)) of quad q (dy > dx ? dy : dx).
+    const __m128 rho2 = _mm_max_ps(_mm_shuffle_ps(l01, l23, _MM_SHUFFLE(3, 1, 3, 1)),
+                                   _mm_shuffle_ps(l01, l23, _MM_SHUFFLE(2, 0, 2, 0)));
     const __m128i bits = _mm_castps_si128(rho2);
     const __m128i normal = _mm_and_si128(_mm_cmpgt_epi32(bits, _mm_set1_epi32(0x007fffff)),
                                          _mm_cmplt_epi32(bits, _mm_set1_epi32(0x7f800000)));
-    if ((_mm_movemask_ps(_mm_castsi128_ps(normal)) & 3) == 3) {
+    constexpr int kAll = (1 << Count) - 1;
+    if ((_mm_movemask_ps(_mm_castsi128_ps(normal)) & kAll) == kAll) {
       const __m128 f = _mm_sub_ps(
           _mm_castsi128_ps(_mm_or_si128(_mm_and_si128(bits, _mm_set1_epi32(0x7fffff)), _mm_set1_epi32(0x3f800000))),
           _mm_set1_ps(1.0f));
@@ -555,14 +573,12 @@ struct QuadLevels {
       lambda = _mm_min_ps(_mm_set1_ps(s.maxLod), _mm_max_ps(_mm_set1_ps(s.minLod), lambda));
       alignas(16) float l[4];
       _mm_store_ps(l, lambda);
-      m[0] = levelsAt(tex, l[0]);
-      m[1] = levelsAt(tex, l[1]);
+      for (int q = 0; q < Count; ++q) m[q] = levelsAt(tex, l[q]);
       return;
     }
   }
 #endif
-  m[0] = quadLevels(tex, s, c, bias);
-  m[1] = quadLevels(tex, s, c + 4, bias);
+  for (int q = 0; q < Count; ++q) m[q] = quadLevels(tex, s, c + 4 * q, bias);
 }
 
 // sampleQuad2D in the common case (commonTrilinear) at the levels m: both levels' footprints
@@ -649,8 +665,54 @@ void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], fl
   if (!sampleQuadTrilinear(tex, s, c, bias, lanes, out)) sampleQuad2DGeneral(tex, s, c, bias, lanes, out);
 }
 
-// Two quads (lanes 0-3 and 4-7): in the common case, where both blend two levels, all sixteen
-// footprints in one kernel (filter::trilinearQuadPair); otherwise each quad as sampleQuad2D.
+// Count quads (3 or 4; two are sampleQuadPair2D's) on one texture and sampler, quad q's lanes
+// c[4q .. 4q + 3] and bits 4q .. 4q + 3 of `lanes`, each exactly as sampleQuad2D. In the
+// common case (commonTrilinear): quads 2 p and 2 p + 1 that both blend two levels in the pair
+// kernel (filter::trilinearQuadPair); where none does and every quad reads one and the same
+// level alone (GL_LINEAR: magnified, or past the last level), all in one kernel
+// (filter::bilinearQuadBatch); any other quad as sampleQuad2D.
+template <int Count>
+void sampleQuadBatch2D(const Texture& tex, const SamplerState& s, const vec2* c, float bias, unsigned lanes,
+                       vec4* out) {
+  auto quadLanes = [lanes](int q) { return (lanes >> (4 * q)) & 0xfu; };
+  if (!commonTrilinear(tex, s)) {
+    for (int q = 0; q < Count; ++q) sampleQuad2DGeneral(tex, s, c + 4 * q, bias, quadLanes(q), out + 4 * q);
+    return;
+  }
+  QuadLevels m[Count];
+  quadLevelsBatch<Count>(tex, s, c, bias, m);
+  const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
+  unsigned done = 0;  // bit q: quad q written
+  for (int q = 0; q + 1 < Count; q += 2) {
+    if (!m[q].blended || !m[q + 1].blended) continue;
+    const TextureLevel* l[4] = {&tex.levelInUse(m[q].level), &tex.levelInUse(m[q].level + 1),
+                                &tex.levelInUse(m[q + 1].level), &tex.levelInUse(m[q + 1].level + 1)};
+    const filter::LevelRgba8 levels[4] = {{l[0]->texels.data(), l[0]->width, l[0]->height},
+                                          {l[1]->texels.data(), l[1]->width, l[1]->height},
+                                          {l[2]->texels.data(), l[2]->width, l[2]->height},
+                                          {l[3]->texels.data(), l[3]->width, l[3]->height}};
+    const float weight[2] = {m[q].weight, m[q + 1].weight};
+    if (filter::trilinearQuadPair(levels, wrap, weight, c + 4 * q, (lanes >> (4 * q)) & 0xffu, out + 4 * q))
+      done |= 3u << q;
+  }
+  if (done == 0) {
+    bool oneLevel = true;
+    for (int q = 0; q < Count; ++q) oneLevel = oneLevel && !m[q].blended && m[q].level == m[0].level;
+    if (oneLevel) {
+      const TextureLevel& l = tex.levelInUse(m[0].level);
+      if (filter::bilinearQuadBatch({l.texels.data(), l.width, l.height}, wrap, c, Count, lanes, out)) return;
+    }
+  }
+  for (int q = 0; q < Count; ++q) {
+    if (done & (1u << q)) continue;
+    if (!sampleQuadLevels(tex, s, m[q], c + 4 * q, quadLanes(q), out + 4 * q))
+      sampleQuad2DGeneral(tex, s, c + 4 * q, bias, quadLanes(q), out + 4 * q);
+  }
+}
+
+// Two quads (lanes 0-3 and 4-7), as sampleQuadBatch2D<2> but written out: the pair kernel's
+// case first, in the fewest instructions (plane's common case; the loops of the general batch
+// were measured 1.6 % slower there).
 void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8], float bias, unsigned lanes,
                       vec4 out[8]) {
   if (!commonTrilinear(tex, s)) {
@@ -659,7 +721,8 @@ void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8]
     return;
   }
   QuadLevels m[2];
-  quadLevelsPair(tex, s, c, bias, m);
+  quadLevelsBatch<2>(tex, s, c, bias, m);
+  const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
   if (m[0].blended && m[1].blended) {
     const TextureLevel* l[4] = {&tex.levelInUse(m[0].level), &tex.levelInUse(m[0].level + 1),
                                 &tex.levelInUse(m[1].level), &tex.levelInUse(m[1].level + 1)};
@@ -668,9 +731,10 @@ void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8]
                                           {l[2]->texels.data(), l[2]->width, l[2]->height},
                                           {l[3]->texels.data(), l[3]->width, l[3]->height}};
     const float weight[2] = {m[0].weight, m[1].weight};
-    if (filter::trilinearQuadPair(levels, filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor), weight,
-                                  c, lanes, out))
-      return;
+    if (filter::trilinearQuadPair(levels, wrap, weight, c, lanes, out)) return;
+  } else if (!m[0].blended && !m[1].blended && m[0].level == m[1].level) {
+    const TextureLevel& l = tex.levelInUse(m[0].level);
+    if (filter::bilinearQuadBatch({l.texels.data(), l.width, l.height}, wrap, c, 2, lanes, out)) return;
   }
   for (int q = 0; q < 2; ++q) {
     const unsigned quadLanes = (lanes >> (4 * q)) & 0xfu;
@@ -1058,6 +1122,16 @@ void textureQuad(const Texture2D& tex, const SamplerState& s, const vec2 c[4], f
 void textureQuadPair(const Texture2D& tex, const SamplerState& s, const vec2 c[8], float bias, vec4 out[8],
                      unsigned lanes) {
   sampleQuadPair2D(tex, s, c, bias, lanes & 0xffu, out);
+}
+void textureQuads(const Texture2D& tex, const SamplerState& s, const vec2* c, int count, float bias, vec4* out,
+                  unsigned lanes) {
+  switch (count) {
+    case 1: return sampleQuad2D(tex, s, c, bias, lanes & 0xfu, out);
+    case 2: return sampleQuadPair2D(tex, s, c, bias, lanes & 0xffu, out);
+    case 3: return sampleQuadBatch2D<3>(tex, s, c, bias, lanes & 0xfffu, out);
+    case 4: return sampleQuadBatch2D<4>(tex, s, c, bias, lanes & 0xffffu, out);
+    default: throw Error("textureQuads: count " + std::to_string(count) + " is not 1 to 4");
+  }
 }
 void textureQuad(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, vec4 out[4],
                  unsigned lanes) {

@@ -10,7 +10,9 @@
 //     every kind of footprint, texture, wrap mode, filter and lane mask;
 //   - the rasterizer: a shader with a pair form against its quad form and its per-lane form,
 //     forward and with hidden surfaces removed (where quads of different triangles pair up);
-//   - discard in a pair form.
+//   - discard in a pair form;
+//   - batches: textureQuads (one to four quads at once, the quads of a shader's several
+//     lookups, whose magnified quads share one AVX-512 kernel) against textureQuad quad by quad.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -25,6 +27,7 @@
 #include <vector>
 
 #include "test_pictures.hpp"
+#include "texel/error.hpp"
 #include "texel/pipeline/draw.hpp"
 #include "texel/pipeline/simd.hpp"
 #include "texel/scene/camera.hpp"
@@ -76,13 +79,14 @@ struct PairMaker {
   static void quadOf(vec2 o, vec2 dx, vec2 dy, vec2 c[4]) {
     c[0] = o, c[1] = o + dx, c[2] = o - dy, c[3] = o + dx - dy;
   }
-  // A quad on the base level (w x h texels) of a texture with `levels` levels past it.
-  void quad(int w, int h, int levels, vec2 c[4]) {
+  // A quad on the base level (w x h texels) of a texture with `levels` levels past it, of the
+  // kind given (the cases below) or a random one.
+  void quad(int w, int h, int levels, vec2 c[4], int kind = -1) {
     const vec2 texel(1.0f / float(w), 1.0f / float(h));
     vec2 o(uniform(-2.0f, 3.0f), uniform(-2.0f, 3.0f));
     float log2Size = 0.0f;  // of the footprint, in base-level texels
     int seamLevel = -1;
-    switch (integer(0, 7)) {
+    switch (kind >= 0 ? kind : integer(0, 7)) {
       case 0: log2Size = uniform(-4.0f, -0.05f); break;                           // magnified
       case 1: log2Size = uniform(0.05f, float(levels) - 0.05f); break;            // between two levels
       case 2: log2Size = uniform(float(levels) + 0.05f, float(levels) + 6); break;  // beyond the last level
@@ -585,6 +589,146 @@ TEST(QuadPairs, DiscardInThePairFormWritesWhatTheQuadFormWrites) {
   const size_t changed = differing(scene.draw<DiscardingPair>(u, HiddenSurfaces::Off, 1), reference);
   EXPECT_GT(changed, size_t(kW * kH) / 5);
   EXPECT_LT(changed, size_t(kW * kH) * 19 / 20);
+}
+
+// --- 4. batches: textureQuads ------------------------------------------------------------
+// textureQuads against textureQuad quad by quad, on one batch of `count` quads (c holds
+// exactly 4 count coordinates): on each SIMD level, each running lane as textureQuad gives it
+// there and as the scalar level gives it; lanes that do not run, and the elements past the
+// batch, untouched. Counts the lanes that differ in `failures`, reporting the first few.
+void checkBatch(const Texture2D& tex, const NamedSampler& ns, const std::vector<vec2>& c, unsigned lanes,
+                float bias, int& failures) {
+  LevelGuard guard;
+  const int count = int(c.size() / 4);
+  auto quads = [&](vec4 out[16]) {
+    for (int q = 0; q < count; ++q)
+      textureQuad(tex, ns.s, c.data() + 4 * q, bias, out + 4 * q, lanes >> (4 * q) & 0xfu);
+  };
+  vec4 reference[16];
+  std::fill(reference, reference + 16, kSentinel);
+  simd::setLevel(simd::Level::Scalar);
+  quads(reference);
+  for (simd::Level level : simdLevels()) {
+    simd::setLevel(level);
+    vec4 quad[16], batch[20];  // batch: 4 past the sixteen, to see that nothing is written there
+    std::fill(quad, quad + 16, kSentinel);
+    std::fill(batch, batch + 20, kSentinel);
+    quads(quad);
+    textureQuads(tex, ns.s, c.data(), count, bias, batch, lanes);
+    for (int l = 0; l < 20; ++l) {
+      const bool runs = l < 4 * count && (lanes >> l & 1u);
+      const vec4& want = runs ? quad[l] : kSentinel;
+      const bool agree = l >= 16 || sameBits(quad[l], reference[l]);  // the SIMD levels agree
+      if ((!sameBits(batch[l], want) || !agree) && ++failures <= 8) {
+        std::ostringstream at;
+        at.precision(9);
+        for (int k = 0; k < 4 * count; ++k) at << " (" << c[size_t(k)].x << ", " << c[size_t(k)].y << ")";
+        ADD_FAILURE() << ns.name << ", texture " << tex.width() << "x" << tex.height() << " format "
+                      << int(tex.format()) << ", " << simd::name(level) << ", " << count << " quads, lanes 0x"
+                      << std::hex << lanes << std::dec << ", bias " << bias << ", lane " << l << ": want " << want.x
+                      << " " << want.y << " " << want.z << " " << want.w << ", got " << batch[l].x << " "
+                      << batch[l].y << " " << batch[l].z << " " << batch[l].w << (agree ? "" : " (levels disagree)")
+                      << "; c =" << at.str();
+      }
+    }
+  }
+}
+
+// checkBatch over `count` random batches of one to four quads: half of them a shader's
+// several lookups of one quad (its coordinates and the same shifted by a texel or a fraction
+// of one, as a height map's forward differences), the others quads of their own, of one kind
+// (all magnified, say: the one-level kernel's case) or each of any.
+void expectBatchesMatch(const Texture2D& tex, const NamedSampler& ns, int count, unsigned seed) {
+  PairMaker make{std::mt19937(seed)};
+  const int base = tex.baseLevel(), w = tex.width(base), h = tex.height(base), levels = tex.lastLevel() - base;
+  const vec2 texel(1.0f / float(w), 1.0f / float(h));
+  int failures = 0;
+  for (int n = 0; n < count; ++n) {
+    const int quads = make.integer(1, 4);
+    std::vector<vec2> c(size_t(4 * quads));
+    const int kind = make.pick({-1, 0, 0, 1, 2, 3, 5, 7});
+    if (make.integer(0, 1) == 0) {  // one quad's lookups at several offsets
+      make.quad(w, h, levels, c.data(), kind);
+      for (int q = 1; q < quads; ++q) {
+        const vec2 shift = make.pick({vec2(1, 0), vec2(0, 1), vec2(-1, 0), vec2(0.5f, -0.25f), vec2(3, 2)}) * texel;
+        for (int k = 0; k < 4; ++k) c[size_t(4 * q + k)] = c[size_t(k)] + shift;
+      }
+    } else {
+      for (int q = 0; q < quads; ++q) make.quad(w, h, levels, c.data() + 4 * q, kind);
+    }
+    unsigned lanes = 0;
+    const unsigned shared = make.lanes() & 0xfu;  // every quad's lanes the same, or each its own
+    const bool same = make.integer(0, 1) == 0;
+    for (int q = 0; q < quads; ++q) lanes |= (same ? shared : make.lanes() & 0xfu) << (4 * q);
+    if (make.integer(0, 7) == 0) lanes |= 0xffffu << (4 * quads);  // bits past the batch: ignored
+    const float bias = make.pick({0.0f, 0.0f, 0.5f, -1.0f, 1.0f, 1.75f});
+    for (int l = 0; l < 4 * quads; ++l)  // NaN in some lanes that do not run (lanes 0-2 still give derivatives)
+      if (!(lanes >> l & 1u) && make.integer(0, 5) == 0) c[size_t(l)] = vec2(NAN, NAN);
+    checkBatch(tex, ns, c, lanes, bias, failures);
+  }
+  EXPECT_EQ(failures, 0) << ns.name << ", texture " << tex.width() << "x" << tex.height();
+}
+
+TEST(QuadBatches, BatchesAreQuadsOnEverySimdLevel) {
+  const SamplerTextures t;
+  const NamedSampler trilinear = samplerNamed("trilinear, repeat");
+  unsigned seed = 300;
+  for (const Texture2D* tex : {&t.pow2, &t.npot, &t.pow2Base1, &t.red})
+    expectBatchesMatch(*tex, trilinear, 5000, ++seed);
+}
+
+// The one-level kernel's other wrap modes (GL_CLAMP_TO_BORDER falls back), on RGBA8 and R8.
+TEST(QuadBatches, EveryWrapModeOfTheKernelGivesQuads) {
+  const SamplerTextures t;
+  const Texture2D redNpot = noiseTexture(48, 20, 7, InternalFormat::R8);
+  unsigned seed = 350;
+  for (const char* name : {"trilinear, clamp to edge", "trilinear, mirrored repeat", "trilinear, mirror clamp to edge",
+                           "trilinear, repeat s, clamp t", "trilinear, clamp to border"})
+    for (const Texture2D* tex : {&t.pow2, &t.npot, &t.red, &redNpot})
+      expectBatchesMatch(*tex, samplerNamed(name), 1500, ++seed);
+}
+
+TEST(QuadBatches, EverySamplerAndFormatGivesQuads) {
+  const SamplerTextures t;
+  unsigned seed = 400;
+  for (const Texture2D* tex : {&t.pow2, &t.npot, &t.pow2Base1, &t.red, &t.srgb, &t.half})
+    for (const NamedSampler& s : samplers()) expectBatchesMatch(*tex, s, 200, ++seed);
+}
+
+// One quad of a batch past the kernels' range (OneQuadPastTheKernelsRange's quad), magnified
+// like the others: the whole batch falls back, and each quad is still textureQuad's.
+TEST(QuadBatches, OneQuadPastTheKernelsRange) {
+  const SamplerTextures t;
+  const NamedSampler trilinear = samplerNamed("trilinear, repeat");
+  const float far = 4194304.5f, dt = 0.25f / 128.0f;  // magnified: a quarter texel a pixel
+  const vec2 past[4] = {{far, 0.3f}, {far, 0.3f + dt}, {far, 0.3f - dt}, {far, 0.3f + 0.4f * dt}};
+  const vec2 inside[4] = {{0.61f, 0.2f}, {0.61f + dt, 0.2f}, {0.61f, 0.2f - dt}, {0.61f + dt, 0.2f - dt}};
+  int failures = 0;
+  for (int count = 2; count <= 4; ++count)
+    for (int pastQuad = 0; pastQuad < count; ++pastQuad)
+      for (const unsigned lanes : {0xffffu, 0x7777u, 0xf7f7u}) {
+        std::vector<vec2> c;
+        for (int q = 0; q < count; ++q) {
+          const vec2* quad = q == pastQuad ? past : inside;
+          c.insert(c.end(), quad, quad + 4);
+        }
+        checkBatch(t.pow2, trilinear, c, lanes, 0.0f, failures);
+      }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(QuadBatches, ACountOutsideOneToFourIsAnError) {
+  const SamplerTextures t;
+  vec2 c[20] = {};
+  vec4 out[20];
+  for (int count : {0, -1, 5}) {
+    try {
+      textureQuads(t.pow2, SamplerState{}, c, count, 0.0f, out);
+      ADD_FAILURE() << "count " << count << " accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("count " + std::to_string(count)), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

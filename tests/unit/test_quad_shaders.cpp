@@ -8,11 +8,13 @@
 
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "texel/geometry/parametric.hpp"
 #include "test_pictures.hpp"
 #include "texel/pipeline/draw.hpp"
+#include "texel/pipeline/simd.hpp"
 #include "texel/scene/camera.hpp"
 #include "texel/shading/basic.hpp"
 #include "texel/shading/bump.hpp"
@@ -79,8 +81,9 @@ struct SphereDraw {
   }
   template <class S>
   static Picture drawWith(const DrawState& st, const VertexArray& arrays, const typename S::Uniforms& u,
-                          const DrawCall& call, int threads) {
+                          const DrawCall& call, int threads, HiddenSurfaces mode = HiddenSurfaces::Auto) {
     Context ctx(threads);
+    ctx.setHiddenSurfaces(mode);
     Framebuffer fb(97, 61);
     fb.clearColor(vec4(0.1f, 0.2f, 0.3f, 1.0f));
     fb.clearDepth(1.0f);
@@ -162,6 +165,35 @@ void expectBackFacesMatch(const char* name) {
 TEST(QuadShaders, FlatMatchesOnBackFaces) { expectBackFacesMatch<shaders::Flat>("flat"); }
 TEST(QuadShaders, PhongMatchesOnBackFaces) { expectBackFacesMatch<shaders::Phong>("phong"); }
 
+// The shader S with its pair form hidden: the rasterizer shades quad by quad.
+template <class S>
+struct QuadOnly {
+  using Uniforms = typename S::Uniforms;
+  using Varyings = typename S::Varyings;
+  static constexpr bool hiddenSurfaceRemoval = HiddenSurfaceRemovable<S>;
+  static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return S::vertex(u, in, gl); }
+  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return S::fragment(u, f); }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 c[4]) { S::fragmentQuad(u, q, c); }
+};
+static_assert(raster::HasQuadPairForm<shaders::BlinnBump> && !raster::HasQuadPairForm<QuadOnly<shaders::BlinnBump>>);
+
+// A mipmapped R8 texture of random heights.
+Texture2D noiseHeights(int w, int h, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<vec4> heights(size_t(w) * size_t(h));
+  for (vec4& v : heights) v = vec4(float(rng() % 256) / 255.0f, 0, 0, 1);
+  Texture2D tex(InternalFormat::R8);
+  tex.setLevel(0, w, h, heights);
+  tex.generateMipmaps();
+  return tex;
+}
+
+// Blinn's bump mapping in its three forms: the pair form (both quads' heights in two
+// textureQuads batches) and the quad form (one batch of three) give every lane what the
+// per-lane form gives it, on every SIMD level (the batch kernel is AVX-512's), forward and
+// with hidden surfaces removed, on one and two threads, over height maps magnified all over
+// (8 x 8), minified all over (512 x 256), both (64 x 64, and 45 x 27, not a power of two),
+// R8 as the bench scene has it and RGBA8, and every sampler.
 TEST(QuadShaders, BlinnBumpMatchesItsPerLaneForm) {
   const SphereDraw scene;
   // Attributes as the bench scene binds them: 0 position, 1 normal, 2 tangent, 3 uv.
@@ -172,19 +204,56 @@ TEST(QuadShaders, BlinnBumpMatchesItsPerLaneForm) {
   va.setAttrib<vec3>(1, std::span<const vec3>(scene.mesh.normals), 3);
   va.setAttrib<vec3>(2, std::span<const vec3>(tangents), 3);
   va.setAttrib<vec2>(3, std::span<const vec2>(scene.mesh.texcoords), 2);
-  const Texture2D height = noiseTexture(64, 64, 9);
+  const Texture2D heights[] = {noiseHeights(64, 64, 9), noiseHeights(8, 8, 10), noiseHeights(512, 256, 11),
+                               noiseHeights(45, 27, 12), noiseTexture(64, 64, 9)};
+  DrawState st;
+  st.depth = {true, DepthFunc::Less, true};
+  st.cull = CullFace::Back;
+  const DrawCall call = DrawCall::elements(scene.mesh.indices);
+  const simd::Level saved = simd::active();
+  for (simd::Level level : {simd::Level::Scalar, simd::Level::AVX2, simd::Level::AVX512}) {
+    if (int(level) > int(simd::supported())) continue;
+    simd::setLevel(level);
+    for (const Texture2D& height : heights) {
+      shaders::BlinnBump::Uniforms u;
+      u.mvp = scene.projection * scene.view;
+      u.height = &height;
+      u.texelStep = 1.0f / float(height.width());
+      u.eye = vec3(1.2f, 0.9f, 2.6f);
+      for (const SamplerState& s : samplers()) {
+        u.sampler = s;
+        const std::string name = std::string(simd::name(level)) + ", height map " + std::to_string(height.width()) +
+                                 "x" + std::to_string(height.height()) + " format " +
+                                 std::to_string(int(height.format())) + ", wrap " + std::to_string(int(s.wrapS)) +
+                                 ", min filter " + std::to_string(int(s.minFilter));
+        const Picture perLane = SphereDraw::drawWith<PerLane<shaders::BlinnBump>>(st, va, u, call, 1);
+        for (HiddenSurfaces mode : {HiddenSurfaces::Off, HiddenSurfaces::Always})
+          for (int threads : {1, 2}) {
+            const std::string how = name + (mode == HiddenSurfaces::Off ? ", forward, " : ", resolved, ") +
+                                    std::to_string(threads) + " threads";
+            EXPECT_EQ(differing(SphereDraw::drawWith<shaders::BlinnBump>(st, va, u, call, threads, mode), perLane), 0u)
+                << how << ", pair form";
+            EXPECT_EQ(
+                differing(SphereDraw::drawWith<QuadOnly<shaders::BlinnBump>>(st, va, u, call, threads, mode), perLane),
+                0u)
+                << how << ", quad form";
+          }
+      }
+    }
+  }
+  simd::setLevel(saved);
+  // The heights are there: without the bumps (k = 0), most of the sphere's pixels change.
   shaders::BlinnBump::Uniforms u;
   u.mvp = scene.projection * scene.view;
-  u.height = &height;
+  u.height = &heights[0];
   u.texelStep = 1.0f / 64.0f;
-  u.eye = vec3(1.2f, 0.9f, 2.6f);
-  for (const SamplerState& s : samplers()) {
-    u.sampler = s;
-    EXPECT_EQ(differing(scene.draw<shaders::BlinnBump>(u, CullFace::Back, &va, 1),
-                        scene.draw<PerLane<shaders::BlinnBump>>(u, CullFace::Back, &va, 1)),
-              0u)
-        << "wrap " << int(s.wrapS) << ", min filter " << int(s.minFilter);
-  }
+  const Picture bumped = SphereDraw::drawWith<shaders::BlinnBump>(st, va, u, call, 1);
+  u.strength = 0.0f;
+  const size_t changed = differing(SphereDraw::drawWith<shaders::BlinnBump>(st, va, u, call, 1), bumped);
+  u.mvp = mat4(0.0f);  // nothing drawn: the sphere's pixels are those that differ from this
+  const size_t sphere = differing(SphereDraw::drawWith<shaders::BlinnBump>(st, va, u, call, 1), bumped);
+  EXPECT_GT(sphere, size_t(97 * 61) / 4);
+  EXPECT_GT(changed, sphere / 2) << "of " << sphere << " pixels";
 }
 
 TEST(QuadShaders, ReflectionMapMatchesItsPerLaneForm) {

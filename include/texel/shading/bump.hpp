@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cmath>
 
 #include "texel/pipeline/fragment.hpp"
@@ -42,13 +43,50 @@ struct BlinnBump {
     const float hv = texture(*u.height, u.sampler, f, [&](const Varyings& w) { return w.uv + vec2(0, D); }).r;
     return lit(u, f.in(), h0, hu, hv);
   }
+  // The quad form: the three heights of every lane in one batch (textureQuads), then lit() on
+  // the four lanes at once.
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
+    vec2 at[12];  // uv, uv + (D, 0), uv + (0, D) of the four lanes
+    q.inLanes(&Varyings::uv, at);
+    offsetLookups(u, at, at + 4, at + 8, 4);
+    vec4 heights[12];
+    for (unsigned idle = ~q.lanes & 0xfu; idle; idle &= idle - 1) {  // read by litQuad, never written
+      const int l = std::countr_zero(idle);
+      heights[l] = heights[4 + l] = heights[8 + l] = vec4(0.0f);
+    }
+    textureQuads(*u.height, u.sampler, at, 3, 0.0f, heights, q.lanes * 0x111u);
+    litQuad(u, q, heights, heights + 4, heights + 8, color);
+  }
+  // The pair form: both quads' six lookups in two batches (uv and uv + (D, 0) of both, then
+  // uv + (0, D) of both), then each quad's light, the two independent chains side by side.
+  static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
+    vec2 at[24];  // uv of quad 0 and 1, uv + (D, 0) of both, uv + (0, D) of both
+    p.quad[0].inLanes(&Varyings::uv, at);
+    p.quad[1].inLanes(&Varyings::uv, at + 4);
+    offsetLookups(u, at, at + 8, at + 16, 8);
+    const unsigned lanes = p.lanes();
+    vec4 heights[24];
+    for (unsigned idle = ~lanes & 0xffu; idle; idle &= idle - 1) {  // read by litQuad, never written
+      const int l = std::countr_zero(idle);
+      heights[l] = heights[8 + l] = heights[16 + l] = vec4(0.0f);
+    }
+    textureQuads(*u.height, u.sampler, at, 4, 0.0f, heights, lanes | lanes << 8);
+    textureQuads(*u.height, u.sampler, at + 16, 2, 0.0f, heights + 16, lanes);
+    litQuad(u, p.quad[0], heights, heights + 8, heights + 16, color);
+    litQuad(u, p.quad[1], heights + 4, heights + 12, heights + 20, color + 4);
+  }
+  // uv + (D, 0) and uv + (0, D) of n lanes' uv.
+  static void offsetLookups(const Uniforms& u, const vec2* uv, vec2* du, vec2* dv, int n) {
     const float D = u.texelStep;
-    vec4 h0[4] = {}, hu[4] = {}, hv[4] = {};
-    texture(*u.height, u.sampler, q, &Varyings::uv, h0);
-    texture(*u.height, u.sampler, q, [&](const Varyings& w) { return w.uv + vec2(D, 0); }, hu);
-    texture(*u.height, u.sampler, q, [&](const Varyings& w) { return w.uv + vec2(0, D); }, hv);
-    // lit() on the four lanes at once: the same operations in the same order (lane_vec.hpp).
+    for (int k = 0; k < n; ++k) {
+      du[k] = uv[k] + vec2(D, 0);
+      dv[k] = uv[k] + vec2(0, D);
+    }
+  }
+  // lit() on the four lanes of a quad at once, from each lane's heights at uv (h0), uv + (D, 0)
+  // (hu) and uv + (0, D) (hv): the same operations in the same order (lane_vec.hpp).
+  [[gnu::always_inline]] static void litQuad(const Uniforms& u, const QuadFragment<Varyings>& q, const vec4 h0[4],
+                                             const vec4 hu[4], const vec4 hv[4], vec4 color[4]) {
     auto red = [](const vec4 h[4]) { return Lanes4::load(std::array<float, 4>{h[0].r, h[1].r, h[2].r, h[3].r}.data()); };
     const Lanes4 r0 = red(h0), du = red(hu) - r0, dv = red(hv) - r0, zero = Lanes4::splat(0.0f);
     const Vec3x4 N = normalize(q.inQuad(&Varyings::normalW)), t = q.inQuad(&Varyings::tangentW);
