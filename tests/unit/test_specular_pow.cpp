@@ -3,6 +3,7 @@
 // fallback to std::pow, and the four-lane form giving every lane the one-lane bits.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <random>
@@ -72,6 +73,29 @@ TEST(SpecularPow, FourLanesGiveTheOneLaneBits) {
         }
         ASSERT_EQ(std::bit_cast<uint32_t>(out[l]), std::bit_cast<uint32_t>(specularPow(x[l], e)))
             << x[l] << "^" << e << " lane " << l;
+      }
+    }
+  }
+}
+
+// A pair's two quads at once (their chains side by side): each lane the one-lane bits, the
+// lanes not asked for 0 where std::pow is taken.
+TEST(SpecularPow, TwoQuadsGiveTheOneLaneBits) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (float e : {1.0f, 2.0f, 7.0f, 48.0f, 4096.0f, 47.5f, 0.0f}) {
+    for (int i = 0; i < 500; ++i) {
+      const float x[8] = {unit(rng), 0.0f, 1.0f, unit(rng), unit(rng), unit(rng) * 1e-3f, 1.0f - unit(rng) * 1e-3f,
+                          unit(rng)};
+      const unsigned lanes = unsigned(i * 37) & 0xffu;
+      float out[8];
+      const std::array<raster::Lanes4, 2> pair =
+          specularPow(std::array<raster::Lanes4, 2>{raster::Lanes4::load(x), raster::Lanes4::load(x + 4)}, e, lanes);
+      pair[0].store(out);
+      pair[1].store(out + 4);
+      for (int l = 0; l < 8; ++l) {
+        const float want = !isWholePowExponent(e) && !(lanes & (1u << l)) ? 0.0f : specularPow(x[l], e);
+        ASSERT_EQ(std::bit_cast<uint32_t>(out[l]), std::bit_cast<uint32_t>(want)) << x[l] << "^" << e << " lane " << l;
       }
     }
   }

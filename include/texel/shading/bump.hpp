@@ -50,15 +50,17 @@ struct BlinnBump {
     q.inLanes(&Varyings::uv, at);
     offsetLookups(u, at, at + 4, at + 8, 4);
     vec4 heights[12];
-    for (unsigned idle = ~q.lanes & 0xfu; idle; idle &= idle - 1) {  // read by litQuad, never written
+    for (unsigned idle = ~q.lanes & 0xfu; idle; idle &= idle - 1) {  // read by litTerms, never written
       const int l = std::countr_zero(idle);
       heights[l] = heights[4 + l] = heights[8 + l] = vec4(0.0f);
     }
     textureQuads(*u.height, u.sampler, at, 3, 0.0f, heights, q.lanes * 0x111u);
-    litQuad(u, q, heights, heights + 4, heights + 8, color);
+    const QuadTerms t = litTerms(u, q, heights, heights + 4, heights + 8);
+    litColor(u, q, t.diff, specularPow(t.nh, u.shininess, q.lanes), color);
   }
   // The pair form: both quads' six lookups in two batches (uv and uv + (D, 0) of both, then
-  // uv + (0, D) of both), then each quad's light, the two independent chains side by side.
+  // uv + (0, D) of both), then each quad's light, the two independent chains side by side (the specular powers
+  // in one loop).
   static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
     vec2 at[24];  // uv of quad 0 and 1, uv + (D, 0) of both, uv + (0, D) of both
     p.quad[0].inLanes(&Varyings::uv, at);
@@ -66,14 +68,17 @@ struct BlinnBump {
     offsetLookups(u, at, at + 8, at + 16, 8);
     const unsigned lanes = p.lanes();
     vec4 heights[24];
-    for (unsigned idle = ~lanes & 0xffu; idle; idle &= idle - 1) {  // read by litQuad, never written
+    for (unsigned idle = ~lanes & 0xffu; idle; idle &= idle - 1) {  // read by litTerms, never written
       const int l = std::countr_zero(idle);
       heights[l] = heights[8 + l] = heights[16 + l] = vec4(0.0f);
     }
     textureQuads(*u.height, u.sampler, at, 4, 0.0f, heights, lanes | lanes << 8);
     textureQuads(*u.height, u.sampler, at + 16, 2, 0.0f, heights + 16, lanes);
-    litQuad(u, p.quad[0], heights, heights + 8, heights + 16, color);
-    litQuad(u, p.quad[1], heights + 4, heights + 12, heights + 20, color + 4);
+    const QuadTerms t[2] = {litTerms(u, p.quad[0], heights, heights + 8, heights + 16),
+                            litTerms(u, p.quad[1], heights + 4, heights + 12, heights + 20)};
+    const std::array<Lanes4, 2> spec = specularPow(std::array<Lanes4, 2>{t[0].nh, t[1].nh}, u.shininess, lanes);
+    litColor(u, p.quad[0], t[0].diff, spec[0], color);
+    litColor(u, p.quad[1], t[1].diff, spec[1], color + 4);
   }
   // uv + (D, 0) and uv + (0, D) of n lanes' uv.
   static void offsetLookups(const Uniforms& u, const vec2* uv, vec2* du, vec2* dv, int n) {
@@ -83,10 +88,15 @@ struct BlinnBump {
       dv[k] = uv[k] + vec2(0, D);
     }
   }
-  // lit() on the four lanes of a quad at once, from each lane's heights at uv (h0), uv + (D, 0)
-  // (hu) and uv + (0, D) (hv): the same operations in the same order (lane_vec.hpp).
-  [[gnu::always_inline]] static void litQuad(const Uniforms& u, const QuadFragment<Varyings>& q, const vec4 h0[4],
-                                             const vec4 hu[4], const vec4 hv[4], vec4 color[4]) {
+  // lit() on the four lanes of a quad at once, in two steps around the specular power (which a
+  // pair takes for both quads together): the same operations in the same order (lane_vec.hpp).
+  // First, from each lane's heights at uv (h0), uv + (D, 0) (hu) and uv + (0, D) (hv): the
+  // diffuse term max(N'.L, 0) and max(N'.H, 0).
+  struct QuadTerms {
+    Lanes4 diff, nh;
+  };
+  [[gnu::always_inline]] static QuadTerms litTerms(const Uniforms& u, const QuadFragment<Varyings>& q,
+                                                   const vec4 h0[4], const vec4 hu[4], const vec4 hv[4]) {
     auto red = [](const vec4 h[4]) { return Lanes4::load(std::array<float, 4>{h[0].r, h[1].r, h[2].r, h[3].r}.data()); };
     const Lanes4 r0 = red(h0), du = red(hu) - r0, dv = red(hv) - r0, zero = Lanes4::splat(0.0f);
     const Vec3x4 N = normalize(q.inQuad(&Varyings::normalW)), t = q.inQuad(&Varyings::tangentW);
@@ -94,8 +104,12 @@ struct BlinnBump {
     const Vec3x4 Np = normalize(N - (T * du + cross(T, N) * dv) * Lanes4::splat(u.strength));
     const Vec3x4 P = q.inQuad(&Varyings::posW);
     const Vec3x4 L = normalize(Vec3x4::splat(u.light) - P), V = normalize(Vec3x4::splat(u.eye) - P);
-    const Lanes4 diff = raster::maxOf(dot(Np, L), zero), nh = raster::maxOf(dot(Np, normalize(L + V)), zero);
-    const Lanes4 s = specularPow(nh, u.shininess, q.lanes) * Lanes4::splat(u.specular), one = Lanes4::splat(1.0f);
+    return {raster::maxOf(dot(Np, L), zero), raster::maxOf(dot(Np, normalize(L + V)), zero)};
+  }
+  // Then, with the power spec = max(N'.H, 0)^shininess, the clamped colour of each running lane.
+  [[gnu::always_inline]] static void litColor(const Uniforms& u, const QuadFragment<Varyings>& q, Lanes4 diff,
+                                              Lanes4 spec, vec4 color[4]) {
+    const Lanes4 s = spec * Lanes4::splat(u.specular), one = Lanes4::splat(1.0f);
     const Vec3x4 c = Vec3x4::splat(u.baseColor) * (Lanes4::splat(u.ambient) + Lanes4::splat(u.diffuse) * diff) +
                      Vec3x4{s, s, s};
     const Vec3x4 clamped{raster::minOf(c.x, one), raster::minOf(c.y, one), raster::minOf(c.z, one)};

@@ -12,7 +12,9 @@
 // calls of powf.
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 
 #include "texel/pipeline/quad_lanes.hpp"
 
@@ -21,20 +23,26 @@ namespace texel {
 // Whether specularPow multiplies for e (a whole number in [1, 4096]).
 inline bool isWholePowExponent(float e) { return e >= 1.0f && e <= 4096.0f && e == float(int(e)); }
 
-// x^e for a whole e >= 1 by binary exponentiation (T: float or Lanes4).
-template <class T>
-T powWhole(T x, unsigned e) {
-  T square = x, result = x;
+// x[i]^e of each value, for a whole e >= 1, by binary exponentiation (T: float or Lanes4): the
+// values' chains of squares and products side by side, each the same multiplications as one
+// value's alone.
+template <class T, size_t N>
+std::array<T, N> powWhole(const std::array<T, N>& x, unsigned e) {
+  std::array<T, N> square = x, result = x;
   bool started = false;
   for (;;) {
     if (e & 1u) {
-      result = started ? result * square : square;
+      for (size_t i = 0; i < N; ++i) result[i] = started ? result[i] * square[i] : square[i];
       started = true;
     }
     e >>= 1;
     if (e == 0) return result;
-    square = square * square;
+    for (size_t i = 0; i < N; ++i) square[i] = square[i] * square[i];
   }
+}
+template <class T>
+T powWhole(T x, unsigned e) {
+  return powWhole(std::array<T, 1>{x}, e)[0];
 }
 
 inline float specularPow(float x, float e) {
@@ -48,6 +56,11 @@ inline raster::Lanes4 specularPow(raster::Lanes4 x, float e, unsigned lanes) {
   for (int l = 0; l < 4; ++l)
     if (lanes & (1u << l)) out[l] = std::pow(x[l], e);
   return raster::Lanes4::load(out);
+}
+// The same for a pair's two quads (x[q], lanes bits 4q .. 4q + 3), their multiplications side by side.
+inline std::array<raster::Lanes4, 2> specularPow(const std::array<raster::Lanes4, 2>& x, float e, unsigned lanes) {
+  if (isWholePowExponent(e)) return powWhole(x, unsigned(e));
+  return {specularPow(x[0], e, lanes & 0xfu), specularPow(x[1], e, lanes >> 4 & 0xfu)};
 }
 
 }  // namespace texel
