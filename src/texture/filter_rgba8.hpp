@@ -179,13 +179,23 @@ bool trilinearQuadPairWrapAvx512(const LevelRgba8 levels[4], Wrap s, Wrap t, con
 // 4q .. 4q + 3 of `lanes`) on `level`. out[4q + k] is exactly what bilinearQuad(level, any
 // channel count, wrap, c + 4q, ...) gives lane k (a format of fewer channels filters to the
 // same bits on all four), all sixteen footprints in 512-bit registers (filter_rgba8_pair.cpp):
-// a shader's several lookups of one quad (a height map's at uv and one texel beside it) or a
-// pair's magnified quads. In every wrap mode but GL_CLAMP_TO_BORDER (GL_REPEAT on sides that
-// are powers of two in a kernel of its own), and only with AVX-512; returns false (nothing
-// written) otherwise, or where bilinearQuad would return false for any quad.
+// a shader's several lookups of one quad (a height map's at uv and one texel beside it). In
+// every wrap mode but GL_CLAMP_TO_BORDER (GL_REPEAT on sides that are powers of two,
+// wrap.repeatPow2, in a kernel of its own), and only with AVX-512; returns false (nothing
+// written) otherwise, or where bilinearQuad would return false for any quad. For two quads,
+// two bilinearQuad calls were measured faster (a third more time on bump's two-quad batch).
 bool bilinearQuadBatchAvx512(LevelRgba8 level, const vec2* c, int count, unsigned lanes, vec4* out);
 bool bilinearQuadBatchWrapAvx512(LevelRgba8 level, Wrap s, Wrap t, const vec2* c, int count, unsigned lanes,
                                  vec4* out);
+// GL_NEAREST (eq. 8.9) for `count` quads at once (1 to 4), quad q on levels[q]: out[4q + k] is
+// exactly the texel that sample.cpp's filterQuadRgba8 decodes for lane k of quad q, sixteen
+// lanes at once. Returns
+// false (nothing written) for GL_CLAMP_TO_BORDER, without AVX-512, or where a running lane's
+// u = s w or v = t h is outside floorToInt's plain range (2^30; 2^22 where wrapping takes a
+// remainder) or NaN.
+bool nearestQuadBatchAvx512(const LevelRgba8* levels, const vec2* c, int count, unsigned lanes, vec4* out);
+bool nearestQuadBatchWrapAvx512(const LevelRgba8* levels, Wrap s, Wrap t, const vec2* c, int count, unsigned lanes,
+                                vec4* out);
 
 [[gnu::always_inline]] inline bool bilinearQuadBatch(LevelRgba8 level, const QuadWrap& wrap, const vec2* c,
                                                     int count, unsigned lanes, vec4* out) {
@@ -194,6 +204,17 @@ bool bilinearQuadBatchWrapAvx512(LevelRgba8 level, Wrap s, Wrap t, const vec2* c
     if (wrap.repeatPow2) return bilinearQuadBatchAvx512(level, c, count, lanes, out);
     if (wrap.s != Wrap::ClampToBorder && wrap.t != Wrap::ClampToBorder)
       return bilinearQuadBatchWrapAvx512(level, wrap.s, wrap.t, c, count, lanes, out);
+  }
+#endif
+  return false;
+}
+[[gnu::always_inline]] inline bool nearestQuadBatch(const LevelRgba8* levels, const QuadWrap& wrap, const vec2* c,
+                                                   int count, unsigned lanes, vec4* out) {
+#if defined(__x86_64__)
+  if (simd::active() == simd::Level::AVX512) {
+    if (wrap.repeatPow2) return nearestQuadBatchAvx512(levels, c, count, lanes, out);
+    if (wrap.s != Wrap::ClampToBorder && wrap.t != Wrap::ClampToBorder)
+      return nearestQuadBatchWrapAvx512(levels, wrap.s, wrap.t, c, count, lanes, out);
   }
 #endif
   return false;

@@ -1,5 +1,7 @@
 // GL_LINEAR_MIPMAP_LINEAR for two quads at once — a 4x2 stamp — on AVX-512 (see
-// filter_rgba8.hpp, trilinearQuadPair and trilinearQuadPairCube). Sixteen lanes to a 512-bit
+// filter_rgba8.hpp, trilinearQuadPair and trilinearQuadPairCube), GL_LINEAR for up to four
+// quads on one level (bilinearQuadBatch) and GL_NEAREST for up to four, each on a level of its
+// own (nearestQuadBatch). Sixteen lanes to a 512-bit
 // register: lane 4 m + k is lane k of the quad on level m of `levels` (quad 0's lower and
 // upper level, then quad 1's), so that the coordinate arithmetic, the wrap or the face's
 // texel offset and the Q15 filter run once for both quads, each lane exactly as
@@ -326,18 +328,32 @@ template <bool RepeatPow2>
   return true;
 }
 
+// The coordinates of `count` quads (1 to 4; c holds 4 count elements, read by masked loads),
+// lane 4 m + k being quad m's lane k: cx, cy; the quads that are not there read 0.
+[[gnu::always_inline]] TEXEL_AVX512 inline void batchCoordinates(const vec2* c, int count, __m512& cx, __m512& cy) {
+  const __m512 xy0 = _mm512_maskz_loadu_ps(count >= 2 ? 0xffff : 0x00ff, &c[0].x);                   // quads 0, 1
+  const __m512 xy1 = _mm512_maskz_loadu_ps(count == 4 ? 0xffff : count == 3 ? 0x00ff : 0, &c[8].x);  // 2, 3
+  const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+  cx = _mm512_permutex2var_ps(xy0, evens, xy1);
+  cy = _mm512_permutex2var_ps(xy0, _mm512_add_epi32(evens, _mm512_set1_epi32(1)), xy1);
+}
+
+// Quad m's level in slot m of four (the slots past `count` take quad 0's).
+struct BatchLevels {
+  LevelRgba8 slot[4];
+  BatchLevels(const LevelRgba8* levels, int count) {
+    for (int m = 0; m < 4; ++m) slot[m] = levels[m < count ? m : 0];
+  }
+};
+
 // GL_LINEAR on one level for `count` quads (1 to 4), lane 4 m + k being quad m's lane k
 // (bilinearQuadBatch): footprints16 with the level in every quarter, then eq. 8.11's Q15 sum
 // as floats, each lane's own, as bilinearQuad's kernel gives them.
 template <bool RepeatPow2>
 [[gnu::always_inline]] TEXEL_AVX512 inline bool bilinearBatch(LevelRgba8 level, Wrap s, Wrap t, const vec2* c,
                                                               int count, unsigned lanes, vec4* out) {
-  // The coordinates of the quads there are (masked loads: c has 4 count elements).
-  const __m512 xy0 = _mm512_maskz_loadu_ps(count >= 2 ? 0xffff : 0x00ff, &c[0].x);  // quads 0, 1
-  const __m512 xy1 = _mm512_maskz_loadu_ps(count == 4 ? 0xffff : count == 3 ? 0x00ff : 0, &c[8].x);  // 2, 3
-  const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
-  const __m512 cx = _mm512_permutex2var_ps(xy0, evens, xy1);
-  const __m512 cy = _mm512_permutex2var_ps(xy0, _mm512_add_epi32(evens, _mm512_set1_epi32(1)), xy1);
+  __m512 cx, cy;
+  batchCoordinates(c, count, cx, cy);
   const LevelRgba8 levels[4] = {level, level, level, level};
   lanes &= count == 4 ? 0xffffu : (1u << (4 * count)) - 1;
   __m512i t00, t10, t01, t11;
@@ -365,6 +381,64 @@ template <bool RepeatPow2>
   return true;
 }
 
+// GL_NEAREST (eq. 8.9) for `count` quads (1 to 4), quad m on levels[m], lane 4 m + k being quad
+// m's lane k (nearestQuadBatch): i = wrap(floor(u)), j = wrap(floor(v)) with u = s w, v = t h,
+// as sample.cpp's filterQuadRgba8 computes them lane by lane, and the texel decoded as
+// decodeRgba8 decodes it (each byte as a float times fl(1 / 255)).
+template <bool RepeatPow2>
+[[gnu::always_inline]] TEXEL_AVX512 inline bool nearestBatch(const LevelRgba8* levels, Wrap s, Wrap t, const vec2* c,
+                                                             int count, unsigned lanes, vec4* out) {
+  __m512 cx, cy;
+  batchCoordinates(c, count, cx, cy);
+  const BatchLevels slots(levels, count);
+  lanes &= count == 4 ? 0xffffu : (1u << (4 * count)) - 1;
+  const LevelRgba8* l = slots.slot;
+  const int widths[4] = {l[0].width, l[1].width, l[2].width, l[3].width};
+  const int heights[4] = {l[0].height, l[1].height, l[2].height, l[3].height};
+  const __m512i width = perLevel(widths[0], widths[1], widths[2], widths[3]);
+  const __m512i height = perLevel(heights[0], heights[1], heights[2], heights[3]);
+  __m512 x = _mm512_mul_ps(cx, _mm512_cvtepi32_ps(width)), y = _mm512_mul_ps(cy, _mm512_cvtepi32_ps(height));
+  __m512i i, j, row;
+  __m512 unused;
+  if constexpr (RepeatPow2) {
+    if (!inRange(x, y, lanes, 1073741824.0f)) return false;
+    floorAndFraction(x, i, unused);
+    floorAndFraction(y, j, unused);
+    const __m512i ones = _mm512_set1_epi32(1);
+    i = _mm512_and_si512(i, _mm512_sub_epi32(width, ones));
+    j = _mm512_and_si512(j, _mm512_sub_epi32(height, ones));
+    const __m512i shift = perLevel(__builtin_ctz(unsigned(widths[0])), __builtin_ctz(unsigned(widths[1])),
+                                   __builtin_ctz(unsigned(widths[2])), __builtin_ctz(unsigned(widths[3])));
+    row = _mm512_sllv_epi32(j, shift);
+  } else {
+    const WrapAxis16 wrapX = wrapAxis16(s, widths), wrapY = wrapAxis16(t, heights);
+    if (!inRange(x, y, lanes, wrapX.remainder || wrapY.remainder ? kRemainderRange : 1073741824.0f)) return false;
+    x = _mm512_maskz_mov_ps(__mmask16(lanes), x);  // the lanes that do not run at texel 0
+    y = _mm512_maskz_mov_ps(__mmask16(lanes), y);
+    floorAndFraction(x, i, unused);
+    floorAndFraction(y, j, unused);
+    i = wrapTexels(wrapX, i);
+    j = wrapTexels(wrapY, j);
+    row = _mm512_mullo_epi32(j, width);
+  }
+  const uint32_t* const texels[4] = {l[0].texels, l[1].texels, l[2].texels, l[3].texels};
+  const __m512i texel = loadTexels16(texels, _mm512_add_epi32(row, i));
+  const __m512 scale = _mm512_set1_ps(1.0f / 255.0f);
+  for (int m = 0; m < 4; ++m) {  // quad m's four texels, each lane's vec4 in turn
+    const unsigned quad = (lanes >> (4 * m)) & 0xfu;
+    if (quad == 0) continue;
+    const __m512 v = _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_cvtepu8_epi32(_mm512_extracti32x4_epi32(texel, m))), scale);
+    if (quad == 0xfu) {
+      _mm512_storeu_ps(&out[4 * m].x, v);
+    } else {
+      const __mmask16 floats = __mmask16((quad & 1u ? 0x000f : 0) | (quad & 2u ? 0x00f0 : 0) |
+                                         (quad & 4u ? 0x0f00 : 0) | (quad & 8u ? 0xf000 : 0));
+      _mm512_mask_storeu_ps(&out[4 * m].x, floats, v);
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 TEXEL_AVX512 bool trilinearQuadPairAvx512(const LevelRgba8 levels[4], const float weight[2], const vec2 c[8],
@@ -382,6 +456,14 @@ TEXEL_AVX512 bool bilinearQuadBatchAvx512(LevelRgba8 level, const vec2* c, int c
 TEXEL_AVX512 bool bilinearQuadBatchWrapAvx512(LevelRgba8 level, Wrap s, Wrap t, const vec2* c, int count,
                                               unsigned lanes, vec4* out) {
   return bilinearBatch<false>(level, s, t, c, count, lanes, out);
+}
+TEXEL_AVX512 bool nearestQuadBatchAvx512(const LevelRgba8* levels, const vec2* c, int count, unsigned lanes,
+                                         vec4* out) {
+  return nearestBatch<true>(levels, Wrap::Repeat, Wrap::Repeat, c, count, lanes, out);
+}
+TEXEL_AVX512 bool nearestQuadBatchWrapAvx512(const LevelRgba8* levels, Wrap s, Wrap t, const vec2* c, int count,
+                                             unsigned lanes, vec4* out) {
+  return nearestBatch<false>(levels, s, t, c, count, lanes, out);
 }
 
 TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], const CubeQuadLanes quads[2],
@@ -436,6 +518,8 @@ bool trilinearQuadPairWrapAvx512(const LevelRgba8*, Wrap, Wrap, const float*, co
 }
 bool bilinearQuadBatchAvx512(LevelRgba8, const vec2*, int, unsigned, vec4*) { return false; }
 bool bilinearQuadBatchWrapAvx512(LevelRgba8, Wrap, Wrap, const vec2*, int, unsigned, vec4*) { return false; }
+bool nearestQuadBatchAvx512(const LevelRgba8*, const vec2*, int, unsigned, vec4*) { return false; }
+bool nearestQuadBatchWrapAvx512(const LevelRgba8*, Wrap, Wrap, const vec2*, int, unsigned, vec4*) { return false; }
 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) {
   return false;
 }

@@ -225,9 +225,8 @@ struct MipChoice {
   bool linear = false;  // GL_LINEAR within the level(s)
 };
 
-[[gnu::always_inline]] inline MipChoice chooseMip(const Texture& tex, const SamplerState& s, float lambda) {
-  if (std::isnan(lambda)) lambda = 0.0f;
-  lambda = std::clamp(lambda, s.minLod, s.maxLod);
+// The levels and filter at lambda, NaN taken as 0 and clamped already (chooseMip).
+[[gnu::always_inline]] inline MipChoice mipAt(const Texture& tex, const SamplerState& s, float lambda) {
   const int base = tex.baseLevel(), last = tex.lastLevel();
   if (lambda <= 0.0f) return {base, -1, 0.0f, s.magFilter == MagFilter::Linear};
   const bool linear = linearWithin(s.minFilter);
@@ -251,6 +250,11 @@ struct MipChoice {
       return {d1, d1 + 1, f, linear};
     }
   }
+}
+
+[[gnu::always_inline]] inline MipChoice chooseMip(const Texture& tex, const SamplerState& s, float lambda) {
+  if (std::isnan(lambda)) lambda = 0.0f;
+  return mipAt(tex, s, std::clamp(lambda, s.minLod, s.maxLod));
 }
 
 // fn(level, linear) samples one level.
@@ -505,18 +509,23 @@ struct QuadLevels {
   return {base + whole, f, f != 0.0f};
 }
 
-[[gnu::always_inline]] inline QuadLevels quadLevels(const Texture& tex, const SamplerState& s, const vec2 c[4],
-                                                    float bias) {
+// A quad's lambda (eq. 8.7, with the biases), NaN taken as 0 and clamped as chooseMip does.
+[[gnu::always_inline]] inline float quadLambda(const Texture& tex, const SamplerState& s, const vec2 c[4],
+                                               float bias) {
   const TextureLevel& b = tex.levelInUse(tex.baseLevel());
   const vec2 size(float(b.width), float(b.height));
   const vec2 dx = (c[1] - c[0]) * size, dy = (c[0] - c[2]) * size;
   float lambda = log2Rho(s, std::max(dot(dx, dx), dot(dy, dy))) + s.lodBias + bias;
   if (std::isnan(lambda)) lambda = 0.0f;  // chooseMip
-  return levelsAt(tex, std::clamp(lambda, s.minLod, s.maxLod));
+  return std::clamp(lambda, s.minLod, s.maxLod);
+}
+[[gnu::always_inline]] inline QuadLevels quadLevels(const Texture& tex, const SamplerState& s, const vec2 c[4],
+                                                    float bias) {
+  return levelsAt(tex, quadLambda(tex, s, c, bias));
 }
 
 #if defined(__SSE2__)
-// quadLevelsBatch's dot(dx, dx), dot(dy, dy) of quads q and r (c[4q ..] and c[4r ..]), the
+// quadLambdas' dot(dx, dx), dot(dy, dy) of quads q and r (c[4q ..] and c[4r ..]), the
 // derivatives dPdx = c1 - c0 and dPdy = c0 - c2 scaled by the base level's size: lanes dx, dy
 // of quad q, then of quad r.
 [[gnu::always_inline]] inline __m128 quadLengths2(const vec2* c, int q, int r, __m128 width, __m128 height) {
@@ -539,15 +548,16 @@ struct QuadLevels {
 }
 #endif
 
-// quadLevels of Count quads (2 to 4; quad q's coordinates c[4q .. 4q + 3]), their lambdas
-// computed side by side on SSE lanes, operation for operation as quadLevels computes each (the
-// same bits): the derivatives' x in one register and y in another, two quads to a register,
-// rho^2 as std::max picks it, log2Rho's fastlog2, the bias, the NaN and std::clamp
-// (std::min(std::max(v, lo), hi)). Where a rho^2 is not a positive normal float, or the sampler
-// asks for the exact log2, quadLevels.
-template <int Count>
-[[gnu::always_inline]] inline void quadLevelsBatch(const Texture& tex, const SamplerState& s, const vec2* c,
-                                                   float bias, QuadLevels m[Count]) {
+// quadLambda of Count quads (2 to 4; quad q's coordinates c[4q .. 4q + 3]), computed side by
+// side on SSE lanes, operation for operation as quadLambda computes each (the same bits): the
+// derivatives' x in one register and y in another, two quads to a register, rho^2 as std::max
+// picks it, log2Rho's fastlog2, the bias, the NaN and std::clamp (std::min(std::max(v, lo),
+// hi)). Where a rho^2 is not a positive normal float, or the sampler asks for the exact log2,
+// quadLambda. Each quad's lambda goes to sink(q, lambda) as it is made (through an array, the
+// pair's levels were measured 2 % slower on plane).
+template <int Count, class Sink>
+[[gnu::always_inline]] inline void quadLambdas(const Texture& tex, const SamplerState& s, const vec2* c, float bias,
+                                               Sink&& sink) {
   static_assert(Count >= 2 && Count <= 4);
 #if defined(__SSE2__)
   if (s.lodLog2 != LodLog2::Exact) {
@@ -573,12 +583,18 @@ template <int Count>
       lambda = _mm_min_ps(_mm_set1_ps(s.maxLod), _mm_max_ps(_mm_set1_ps(s.minLod), lambda));
       alignas(16) float l[4];
       _mm_store_ps(l, lambda);
-      for (int q = 0; q < Count; ++q) m[q] = levelsAt(tex, l[q]);
+      for (int q = 0; q < Count; ++q) sink(q, l[q]);
       return;
     }
   }
 #endif
-  for (int q = 0; q < Count; ++q) m[q] = quadLevels(tex, s, c + 4 * q, bias);
+  for (int q = 0; q < Count; ++q) sink(q, quadLambda(tex, s, c + 4 * q, bias));
+}
+// quadLevels of Count quads, their lambdas side by side (quadLambdas).
+template <int Count>
+[[gnu::always_inline]] inline void quadLevelsBatch(const Texture& tex, const SamplerState& s, const vec2* c,
+                                                   float bias, QuadLevels m[Count]) {
+  quadLambdas<Count>(tex, s, c, bias, [&](int q, float lambda) { m[q] = levelsAt(tex, lambda); });
 }
 
 // sampleQuad2D in the common case (commonTrilinear) at the levels m: both levels' footprints
@@ -665,6 +681,45 @@ void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], fl
   if (!sampleQuadTrilinear(tex, s, c, bias, lanes, out)) sampleQuad2DGeneral(tex, s, c, bias, lanes, out);
 }
 
+// What sampleQuad2DGeneral takes straight to sampleChosenQuadRgba8, beyond commonTrilinear: any
+// min and mag filter but EWA, without anisotropy, lambda's clamps in order, on an 8-bit UNORM
+// texture complete for the sampler.
+[[gnu::always_inline]] inline bool commonIsotropic(const Texture& tex, const SamplerState& s) {
+  return s.minFilter != MinFilter::EWA && !(s.maxAnisotropy > 1.0f) && s.minLod <= s.maxLod && !tex.isFloat() &&
+         !tex.isSrgb() && complete(tex, s);
+}
+
+// Count quads (2 to 4) in the isotropic case (commonIsotropic), each exactly as
+// sampleQuad2DGeneral: each quad's level choice (mipAt, its lambda from quadLambdas); where
+// every quad reads one level alone with GL_NEAREST (each its own level), all in one kernel
+// (filter::nearestQuadBatch), and likewise three or four quads with GL_LINEAR on one and the
+// same level (filter::bilinearQuadBatch); otherwise each quad as sampleChosenQuadRgba8 (two
+// quads' GL_LINEAR by the quad kernel: faster than the batch of sixteen lanes with eight idle).
+template <int Count>
+[[gnu::noinline]] void sampleQuadsIsotropic(const Texture& tex, const SamplerState& s, const vec2* c, float bias, unsigned lanes,
+                          vec4* out) {
+  float lambda[Count];
+  quadLambdas<Count>(tex, s, c, bias, [&](int q, float l) { lambda[q] = l; });
+  MipChoice m[Count];
+  filter::LevelRgba8 levels[Count];
+  bool single = true, sameLevel = true, pow2 = true;
+  for (int q = 0; q < Count; ++q) {
+    m[q] = mipAt(tex, s, lambda[q]);
+    const TextureLevel& l = tex.level(m[q].level);
+    levels[q] = {l.texels.data(), l.width, l.height};
+    single = single && m[q].next < 0 && m[q].linear == m[0].linear;
+    sameLevel = sameLevel && m[q].level == m[0].level;
+    pow2 = pow2 && filter::isPow2(l.width) && filter::isPow2(l.height);
+  }
+  const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, pow2, s.borderColor);
+  if (single && !m[0].linear && filter::nearestQuadBatch(levels, wrap, c, Count, lanes, out)) return;
+  if (single && m[0].linear && Count > 2 && sameLevel &&
+      filter::bilinearQuadBatch(levels[0], wrap, c, Count, lanes, out))
+    return;
+  for (int q = 0; q < Count; ++q)
+    sampleChosenQuadRgba8(tex, s, m[q], c + 4 * q, (lanes >> (4 * q)) & 0xfu, out + 4 * q);
+}
+
 // Count quads (3 or 4; two are sampleQuadPair2D's) on one texture and sampler, quad q's lanes
 // c[4q .. 4q + 3] and bits 4q .. 4q + 3 of `lanes`, each exactly as sampleQuad2D. In the
 // common case (commonTrilinear): quads 2 p and 2 p + 1 that both blend two levels in the pair
@@ -676,6 +731,7 @@ void sampleQuadBatch2D(const Texture& tex, const SamplerState& s, const vec2* c,
                        vec4* out) {
   auto quadLanes = [lanes](int q) { return (lanes >> (4 * q)) & 0xfu; };
   if (!commonTrilinear(tex, s)) {
+    if (commonIsotropic(tex, s)) return sampleQuadsIsotropic<Count>(tex, s, c, bias, lanes, out);
     for (int q = 0; q < Count; ++q) sampleQuad2DGeneral(tex, s, c + 4 * q, bias, quadLanes(q), out + 4 * q);
     return;
   }
@@ -716,6 +772,7 @@ void sampleQuadBatch2D(const Texture& tex, const SamplerState& s, const vec2* c,
 void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8], float bias, unsigned lanes,
                       vec4 out[8]) {
   if (!commonTrilinear(tex, s)) {
+    if (commonIsotropic(tex, s)) return sampleQuadsIsotropic<2>(tex, s, c, bias, lanes, out);
     sampleQuad2DGeneral(tex, s, c, bias, lanes & 0xfu, out);
     sampleQuad2DGeneral(tex, s, c + 4, bias, (lanes >> 4) & 0xfu, out + 4);
     return;
@@ -732,9 +789,6 @@ void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8]
                                           {l[3]->texels.data(), l[3]->width, l[3]->height}};
     const float weight[2] = {m[0].weight, m[1].weight};
     if (filter::trilinearQuadPair(levels, wrap, weight, c, lanes, out)) return;
-  } else if (!m[0].blended && !m[1].blended && m[0].level == m[1].level) {
-    const TextureLevel& l = tex.levelInUse(m[0].level);
-    if (filter::bilinearQuadBatch({l.texels.data(), l.width, l.height}, wrap, c, 2, lanes, out)) return;
   }
   for (int q = 0; q < 2; ++q) {
     const unsigned quadLanes = (lanes >> (4 * q)) & 0xfu;

@@ -134,8 +134,8 @@ struct NamedSampler {
 std::vector<NamedSampler> samplers() {
   auto with = [](const char* name, auto&& set) {
     SamplerState s;
-    s.borderColor = vec4(0.2f, 0.9f, 0.4f, 0.6f);
     set(s);
+    s.borderColor = vec4(0.2f, 0.9f, 0.4f, 0.6f);
     return NamedSampler{name, s};
   };
   auto wrap = [](Wrap w) { return [w](SamplerState& s) { s.wrapS = s.wrapT = w; }; };
@@ -152,8 +152,21 @@ std::vector<NamedSampler> samplers() {
           with("trilinear, nearest mag", [](SamplerState& s) { s.magFilter = MagFilter::Nearest; }),
           with("anisotropic 8", [](SamplerState& s) { s.maxAnisotropy = 8.0f; }),
           {"nearest", SamplerState::nearest()},
+          with("nearest, clamp to edge",
+               [](SamplerState& s) { s = SamplerState::nearest(), s.wrapS = s.wrapT = Wrap::ClampToEdge; }),
+          with("nearest, mirrored repeat s, mirror clamp t",
+               [](SamplerState& s) {
+                 s = SamplerState::nearest(), s.wrapS = Wrap::MirroredRepeat, s.wrapT = Wrap::MirrorClampToEdge;
+               }),
+          with("nearest, clamp to border",
+               [](SamplerState& s) { s = SamplerState::nearest(), s.wrapS = s.wrapT = Wrap::ClampToBorder; }),
           {"linear", SamplerState::linear()},
           with("nearest mipmap nearest", filter(MinFilter::NearestMipmapNearest)),
+          with("nearest mipmap nearest, nearest mag, mirrored repeat",
+               [](SamplerState& s) {
+                 s.minFilter = MinFilter::NearestMipmapNearest, s.magFilter = MagFilter::Nearest;
+                 s.wrapS = s.wrapT = Wrap::MirroredRepeat;
+               }),
           with("linear mipmap nearest", filter(MinFilter::LinearMipmapNearest)),
           with("nearest mipmap linear", filter(MinFilter::NearestMipmapLinear)),
           with("EWA", filter(MinFilter::EWA))};
