@@ -3,9 +3,13 @@
 // set-up untimed, warm-up frames, then N frames of glClear + one glDrawElements + glFinish on
 // the steady clock, and the median. The anchor of docs/performance.md (scripts/perf-compare).
 //
-//   glbench SCENE [--size WxH] [--frames N] [--warmup N] [--png OUT.png]   (threads: LP_NUM_THREADS)
+//   glbench SCENE [--size WxH] [--frames N] [--warmup N] [--png OUT.png]
+//                 [--min-filter NAME] [--mag-filter NAME]                  (threads: LP_NUM_THREADS)
 //   -> RESULT scene=... size=WxH threads=N frames=N median_ms=... fps=... mpix_per_s=...
 // --png writes the last frame (row 0 = top), to check it against shared/bench/ref/.
+// --min-filter / --mag-filter replace the scene texture's filters (SCENES.md's
+// GL_LINEAR_MIPMAP_LINEAR and GL_LINEAR), by texel bench's names: nearest, linear,
+// nearest-mipmap-nearest, linear-mipmap-nearest, nearest-mipmap-linear, linear-mipmap-linear.
 #define GL_GLEXT_PROTOTYPES 1
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -342,17 +346,38 @@ Scene makeScene(const std::string& name, int w, int h) {
   return sc;
 }
 
+// A filter by texel bench's name (--min-filter; --mag-filter takes the first two).
+GLint filterNamed(const std::string& flag, const std::string& name, bool mag) {
+  const struct {
+    const char* name;
+    GLint filter;
+  } filters[] = {{"nearest", GL_NEAREST},
+                 {"linear", GL_LINEAR},
+                 {"nearest-mipmap-nearest", GL_NEAREST_MIPMAP_NEAREST},
+                 {"linear-mipmap-nearest", GL_LINEAR_MIPMAP_NEAREST},
+                 {"nearest-mipmap-linear", GL_NEAREST_MIPMAP_LINEAR},
+                 {"linear-mipmap-linear", GL_LINEAR_MIPMAP_LINEAR}};
+  for (const auto& f : filters)
+    if (name == f.name && (!mag || f.filter == GL_NEAREST || f.filter == GL_LINEAR)) return f.filter;
+  fail(flag + " " + name + ": not a " + (mag ? "magnification filter (nearest, linear)" : "minification filter"));
+}
+
 int run(int argc, char** argv) {
-  if (argc < 2) fail("usage: glbench SCENE [--size WxH] [--frames N] [--warmup N]");
+  if (argc < 2)
+    fail("usage: glbench SCENE [--size WxH] [--frames N] [--warmup N] [--png OUT.png] [--min-filter NAME] "
+         "[--mag-filter NAME]");
   const std::string name = argv[1];
   int w = 1920, h = 1080, frames = 20, warmup = 1;
-  std::string png;
+  GLint minFilter = 0, magFilter = 0;  // 0: SCENES.md's
+  std::string png, filterNames;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--size" && std::sscanf(value.c_str(), "%dx%d", &w, &h) == 2) continue;
     if (flag == "--png") png = value;
     else if (flag == "--frames") frames = std::max(1, std::atoi(value.c_str()));
     else if (flag == "--warmup") warmup = std::max(0, std::atoi(value.c_str()));
+    else if (flag == "--min-filter") minFilter = filterNamed(flag, value, false), filterNames += " min_filter=" + value;
+    else if (flag == "--mag-filter") magFilter = filterNamed(flag, value, true), filterNames += " mag_filter=" + value;
     else fail("bad option " + flag);
   }
   initGl();
@@ -371,6 +396,13 @@ int run(int argc, char** argv) {
   glViewport(0, 0, w, h);
   glDisable(GL_DITHER);
   const Scene sc = makeScene(name, w, h);
+  for (const GLenum target : {GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP}) {  // the scene's texture, left bound
+    GLint bound = 0;
+    glGetIntegerv(target == GL_TEXTURE_2D ? GL_TEXTURE_BINDING_2D : GL_TEXTURE_BINDING_CUBE_MAP, &bound);
+    if (bound == 0) continue;
+    if (minFilter) glTexParameteri(target, GL_TEXTURE_MIN_FILTER, minFilter);
+    if (magFilter) glTexParameteri(target, GL_TEXTURE_MAG_FILTER, magFilter);
+  }
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   if (sc.cull) {
@@ -403,8 +435,9 @@ int run(int argc, char** argv) {
     if (!stbi_write_png(png.c_str(), w, h, 4, flipped.data(), w * 4)) fail("cannot write " + png);
   }
   const char* threads = std::getenv("LP_NUM_THREADS");
-  std::printf("RESULT scene=%s size=%dx%d threads=%s frames=%d median_ms=%.3f fps=%.2f mpix_per_s=%.2f\n", name.c_str(), w,
-              h, threads ? threads : "default", frames, median, 1000.0 / median, double(w) * double(h) / (median * 1000.0));
+  std::printf("RESULT scene=%s size=%dx%d threads=%s frames=%d median_ms=%.3f fps=%.2f mpix_per_s=%.2f%s\n", name.c_str(),
+              w, h, threads ? threads : "default", frames, median, 1000.0 / median,
+              double(w) * double(h) / (median * 1000.0), filterNames.c_str());
   return 0;
 }
 

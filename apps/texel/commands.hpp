@@ -58,7 +58,7 @@ int runInfo(const InfoArgs& a);
 void addInfoOptions(CLI::App* app, InfoArgs& i);
 
 struct BenchArgs {
-  std::string input, size, frames = "20", warmup = "1", threads = "0";
+  std::string input, size, frames = "20", warmup = "1", threads = "0", minFilter, magFilter;
 };
 int runBench(const BenchArgs& b);
 void addBenchOptions(CLI::App* app, BenchArgs& b);
