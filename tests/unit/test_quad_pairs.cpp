@@ -26,6 +26,7 @@
 #include <string_view>
 #include <vector>
 
+#include "shader_forms.hpp"
 #include "test_pictures.hpp"
 #include "texel/error.hpp"
 #include "texel/pipeline/draw.hpp"
@@ -37,6 +38,8 @@ namespace texel {
 namespace {
 
 using test::differing;
+using test::PerLane;
+using test::QuadOnly;
 using test::Picture;
 using test::pictureOf;
 
@@ -430,24 +433,6 @@ struct ShadedPair {
   }
 };
 
-// S with its pair form hidden: the rasterizer shades quad by quad.
-template <class S>
-struct QuadOnly {
-  using Uniforms = typename S::Uniforms;
-  using Varyings = typename S::Varyings;
-  static constexpr bool hiddenSurfaceRemoval = HiddenSurfaceRemovable<S>;
-  static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return S::vertex(u, in, gl); }
-  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return S::fragment(u, f); }
-  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 c[4]) { S::fragmentQuad(u, q, c); }
-};
-// S lane by lane, always forward: the reference.
-template <class S>
-struct PerLane {
-  using Uniforms = typename S::Uniforms;
-  using Varyings = typename S::Varyings;
-  static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return S::vertex(u, in, gl); }
-  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return S::fragment(u, f); }
-};
 static_assert(raster::HasQuadPairForm<ShadedPair>);
 static_assert(!raster::HasQuadPairForm<QuadOnly<ShadedPair>> && raster::HasQuadForm<QuadOnly<ShadedPair>>);
 static_assert(!raster::HasQuadForm<PerLane<ShadedPair>>);

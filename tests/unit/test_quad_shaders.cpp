@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "texel/geometry/parametric.hpp"
+#include "shader_forms.hpp"
 #include "test_pictures.hpp"
 #include "texel/pipeline/draw.hpp"
 #include "texel/pipeline/simd.hpp"
@@ -25,14 +26,12 @@
 namespace texel {
 namespace {
 
-// The shader S with its quad form hidden: the rasterizer runs fragment() lane by lane.
-template <class S>
-struct PerLane {
-  using Uniforms = typename S::Uniforms;
-  using Varyings = typename S::Varyings;
-  static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return S::vertex(u, in, gl); }
-  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return S::fragment(u, f); }
-};
+using test::differing;
+using test::PerLane;
+using test::Picture;
+using test::pictureOf;
+using test::QuadOnly;
+
 static_assert(raster::HasQuadForm<shaders::Phong>);
 static_assert(!raster::HasQuadForm<PerLane<shaders::Phong>>);
 
@@ -46,9 +45,6 @@ Texture2D noiseTexture(int w, int h, unsigned seed) {
   return tex;
 }
 
-using test::differing;
-using test::Picture;
-using test::pictureOf;
 
 // A sphere of 24 x 12 quads seen obliquely, at 97 x 61 pixels (partial tiles, an odd border).
 struct SphereDraw {
@@ -165,16 +161,6 @@ void expectBackFacesMatch(const char* name) {
 TEST(QuadShaders, FlatMatchesOnBackFaces) { expectBackFacesMatch<shaders::Flat>("flat"); }
 TEST(QuadShaders, PhongMatchesOnBackFaces) { expectBackFacesMatch<shaders::Phong>("phong"); }
 
-// The shader S with its pair form hidden: the rasterizer shades quad by quad.
-template <class S>
-struct QuadOnly {
-  using Uniforms = typename S::Uniforms;
-  using Varyings = typename S::Varyings;
-  static constexpr bool hiddenSurfaceRemoval = HiddenSurfaceRemovable<S>;
-  static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return S::vertex(u, in, gl); }
-  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return S::fragment(u, f); }
-  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 c[4]) { S::fragmentQuad(u, q, c); }
-};
 static_assert(raster::HasQuadPairForm<shaders::BlinnBump> && !raster::HasQuadPairForm<QuadOnly<shaders::BlinnBump>>);
 
 // A mipmapped R8 texture of random heights.
