@@ -421,13 +421,14 @@ template <bool RepeatPow2>
     j = wrapTexels(wrapY, j);
     row = _mm512_mullo_epi32(j, width);
   }
-  const uint32_t* const texels[4] = {l[0].texels, l[1].texels, l[2].texels, l[3].texels};
-  const __m512i texel = loadTexels16(texels, _mm512_add_epi32(row, i));
+  alignas(64) uint32_t offset[16];
+  _mm512_store_si512(offset, _mm512_add_epi32(row, i));
   const __m512 scale = _mm512_set1_ps(1.0f / 255.0f);
-  for (int m = 0; m < 4; ++m) {  // quad m's four texels, each lane's vec4 in turn
+  for (int m = 0; m < 4; ++m) {  // quad m's four texels, loaded one by one, each lane's vec4 in turn
     const unsigned quad = (lanes >> (4 * m)) & 0xfu;
     if (quad == 0) continue;
-    const __m512 v = _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_cvtepu8_epi32(_mm512_extracti32x4_epi32(texel, m))), scale);
+    const __m128i texel = loadTexels4(l[m].texels, offset + 4 * m);
+    const __m512 v = _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_cvtepu8_epi32(texel)), scale);
     if (quad == 0xfu) {
       _mm512_storeu_ps(&out[4 * m].x, v);
     } else {

@@ -696,8 +696,8 @@ void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], fl
 // same level (filter::bilinearQuadBatch); otherwise each quad as sampleChosenQuadRgba8 (two
 // quads' GL_LINEAR by the quad kernel: faster than the batch of sixteen lanes with eight idle).
 template <int Count>
-[[gnu::noinline]] void sampleQuadsIsotropic(const Texture& tex, const SamplerState& s, const vec2* c, float bias, unsigned lanes,
-                          vec4* out) {
+[[gnu::noinline]] void sampleQuadsIsotropic(const Texture& tex, const SamplerState& s, const vec2* c, float bias,
+                                            unsigned lanes, vec4* out) {
   float lambda[Count];
   quadLambdas<Count>(tex, s, c, bias, [&](int q, float l) { lambda[q] = l; });
   MipChoice m[Count];

@@ -59,8 +59,8 @@ struct BlinnBump {
     litColor(u, q, t.diff, specularPow(t.nh, u.shininess, q.lanes), color);
   }
   // The pair form: both quads' six lookups in two batches (uv and uv + (D, 0) of both, then
-  // uv + (0, D) of both), then each quad's light, the two independent chains side by side (the specular powers
-  // in one loop).
+  // uv + (0, D) of both), then each quad's light, the two independent chains side by side
+  // (the specular powers in one loop).
   static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
     vec2 at[24];  // uv of quad 0 and 1, uv + (D, 0) of both, uv + (0, D) of both
     p.quad[0].inLanes(&Varyings::uv, at);
