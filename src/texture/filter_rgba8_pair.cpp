@@ -1,13 +1,14 @@
-// GL_LINEAR_MIPMAP_LINEAR for two quads at once — a 4x2 stamp — on AVX-512 (see
-// filter_rgba8.hpp, trilinearQuadPair and trilinearQuadPairCube), GL_LINEAR for up to four
-// quads on one level (bilinearQuadBatch) and GL_NEAREST for up to four, each on a level of its
-// own (nearestQuadBatch). Sixteen lanes to a 512-bit
-// register: lane 4 m + k is lane k of the quad on level m of `levels` (quad 0's lower and
-// upper level, then quad 1's), so that the coordinate arithmetic, the wrap or the face's
-// texel offset and the Q15 filter run once for both quads, each lane exactly as
-// trilinearQuad's or trilinearQuadCube's kernel computes it; the texels are loaded lane by
-// lane (loadTexelPairs, loadTexels16), which this core does faster than it gathers. Compiled with
-// -ffp-contract=off, like filter_rgba8.cpp, so that no multiply-add is fused.
+// Several quads at once on AVX-512, sixteen lanes to a 512-bit register (see filter_rgba8.hpp):
+// GL_LINEAR_MIPMAP_LINEAR for two quads — a 4x2 stamp — (trilinearQuadPair,
+// trilinearQuadPairCube), lane 4 m + k lane k of the quad on level m of `levels` (quad 0's
+// lower and upper level, then quad 1's); GL_LINEAR for up to four quads on one level
+// (bilinearQuadBatch) and GL_NEAREST for up to four, each on a level of its own
+// (nearestQuadBatch), lane 4 m + k lane k of quad m. The coordinate arithmetic, the wrap or
+// the face's texel offset and the Q15 filter run once for all, each lane exactly as the
+// one-quad kernels (trilinearQuad, trilinearQuadCube, bilinearQuad) or the scalar GL_NEAREST
+// compute it; the texels are loaded lane by lane (loadTexelPairs, loadTexels16), which this
+// core does faster than it gathers. Compiled with -ffp-contract=off, like filter_rgba8.cpp, so
+// that no multiply-add is fused.
 #include "filter_rgba8.hpp"
 
 #include <bit>
