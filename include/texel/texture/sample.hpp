@@ -82,15 +82,17 @@ void textureQuad(const Texture2D& tex, const SamplerState& s, const vec2 c[4], f
 // out[4 q + k] == textureQuad(tex, s, c + 4 q, bias, ...)'s out[k] bit for bit.
 void textureQuadPair(const Texture2D& tex, const SamplerState& s, const vec2 c[8], float bias, vec4 out[8],
                      unsigned lanes = 0xffu);
-void textureQuadPair(const TextureCube& tex, const SamplerState& s, const vec3 r[8], float bias, vec4 out[8],
-                     unsigned lanes = 0xffu);
 // One to four quads' lookups at once on one 2D texture and sampler — a shader's lookups of one
 // quad at several coordinates (a height map's at uv and one texel beside it), or several
 // quads': quad q's coordinates c[4q .. 4q + 3] and lanes bits 4q .. 4q + 3 (count in 1..4,
 // else texel::Error); out[4 q + k] == textureQuad(tex, s, c + 4 q, bias, ...)'s out[k] bit for
-// bit. Quads that read one level alone run in one kernel; pairs that blend two, in the pair kernel.
+// bit. Three or four quads that read one level alone run in one kernel, two that blend two
+// levels in the pair kernel, GL_NEAREST quads sixteen lanes at once; the rest quad by quad.
 void textureQuads(const Texture2D& tex, const SamplerState& s, const vec2* c, int count, float bias, vec4* out,
                   unsigned lanes = 0xffffu);
+// Two quads of a cube map at once, out[4 q + k] == textureQuad(tex, s, r + 4 q, bias, ...)'s out[k].
+void textureQuadPair(const TextureCube& tex, const SamplerState& s, const vec3 r[8], float bias, vec4 out[8],
+                     unsigned lanes = 0xffu);
 // The same on a cube map: out[k] == textureGrad(tex, s, r[k], r[1] - r[0], r[0] - r[2], bias)
 // bit for bit (each lane its own lambda, from its own direction).
 void textureQuad(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, vec4 out[4],
