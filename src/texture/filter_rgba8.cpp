@@ -592,6 +592,88 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) bool trilinearQuadCubeAvx51
   TEXEL_TRILINEAR_QUAD_CUBE
 }
 
+// The body of bilinearQuadPairCube for both AVX targets: lanes 0-3 are quad 0's lanes on
+// levels[0], 4-7 quad 1's on levels[1], each lane on its own face, filtered as
+// TEXEL_TRILINEAR_QUAD_CUBE filters each level (the same operations), without the blend.
+#define TEXEL_BILINEAR_QUAD_PAIR_CUBE                                                                          \
+  const __m256 s8 = _mm256_set_m128(_mm_loadu_ps(quads[1].s), _mm_loadu_ps(quads[0].s));                       \
+  const __m256 t8 = _mm256_set_m128(_mm_loadu_ps(quads[1].t), _mm_loadu_ps(quads[0].t));                       \
+  const CubeLevelRgba8 lower = levels[0], upper = levels[1];                                                   \
+  const float nl = float(lower.size), nu = float(upper.size);                                                  \
+  const __m256 n = _mm256_setr_ps(nl, nl, nl, nl, nu, nu, nu, nu);                                             \
+  const __m256 half = _mm256_set1_ps(0.5f);                                                                    \
+  const __m256 x = _mm256_sub_ps(_mm256_mul_ps(s8, n), half), y = _mm256_sub_ps(_mm256_mul_ps(t8, n), half);   \
+  /* floorToInt's range, |x| < 2^30 (false for NaN), on every lane that runs */                                \
+  const __m256 absMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));                                   \
+  const __m256 range = _mm256_set1_ps(1073741824.0f);                                                          \
+  const int inRange = _mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(_mm256_and_ps(x, absMask), range, _CMP_LT_OQ), \
+                                                       _mm256_cmp_ps(_mm256_and_ps(y, absMask), range, _CMP_LT_OQ))); \
+  if ((unsigned(inRange) & pairLanes) != pairLanes) return false;                                              \
+  const __m256i tx = _mm256_cvttps_epi32(x), ty = _mm256_cvttps_epi32(y);                                      \
+  const __m256i i0 = _mm256_add_epi32(tx, _mm256_castps_si256(_mm256_cmp_ps(x, _mm256_cvtepi32_ps(tx), _CMP_LT_OQ))); \
+  const __m256i j0 = _mm256_add_epi32(ty, _mm256_castps_si256(_mm256_cmp_ps(y, _mm256_cvtepi32_ps(ty), _CMP_LT_OQ))); \
+  /* inside the face: 0 <= i0, j0 and i0 + 1, j0 + 1 < n */                                                    \
+  const __m256i ni = _mm256_setr_epi32(lower.size, lower.size, lower.size, lower.size, upper.size, upper.size, \
+                                       upper.size, upper.size);                                                \
+  const __m256i last = _mm256_sub_epi32(ni, _mm256_set1_epi32(1)), origin = _mm256_setzero_si256();            \
+  const __m256i outside = _mm256_or_si256(_mm256_or_si256(_mm256_cmpgt_epi32(origin, i0), _mm256_cmpgt_epi32(origin, j0)), \
+                                          _mm256_or_si256(_mm256_cmpgt_epi32(_mm256_add_epi32(i0, _mm256_set1_epi32(1)), last), \
+                                                          _mm256_cmpgt_epi32(_mm256_add_epi32(j0, _mm256_set1_epi32(1)), last))); \
+  if (unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(outside))) & pairLanes) return false;                    \
+  const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();                                         \
+  __m256 a = _mm256_sub_ps(x, _mm256_cvtepi32_ps(i0)), b = _mm256_sub_ps(y, _mm256_cvtepi32_ps(j0));           \
+  a = _mm256_and_ps(a, _mm256_and_ps(_mm256_cmp_ps(a, zero, _CMP_GE_OQ), _mm256_cmp_ps(a, one, _CMP_LT_OQ)));  \
+  b = _mm256_and_ps(b, _mm256_and_ps(_mm256_cmp_ps(b, zero, _CMP_GE_OQ), _mm256_cmp_ps(b, one, _CMP_LT_OQ)));  \
+  const __m256i face8 = _mm256_set_m128i(_mm_loadu_si128(reinterpret_cast<const __m128i*>(quads[1].face)),     \
+                                         _mm_loadu_si128(reinterpret_cast<const __m128i*>(quads[0].face)));    \
+  const __m256i row = _mm256_add_epi32(_mm256_mullo_epi32(face8, ni), j0);                                     \
+  const __m256i index00 = _mm256_add_epi32(_mm256_mullo_epi32(row, ni), i0);                                   \
+  const int* baseLower = reinterpret_cast<const int*>(lower.texels);                                           \
+  const int* baseUpper = reinterpret_cast<const int*>(upper.texels);                                           \
+  /* lanes that do not run read texels 0 and 1 */                                                              \
+  const __m256i running = _mm256_cmpgt_epi32(                                                                  \
+      _mm256_and_si256(_mm256_set1_epi32(int(pairLanes)), _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128)),     \
+      _mm256_setzero_si256());                                                                                 \
+  __m256i t00, t10, t01, t11;                                                                                  \
+  TEXEL_GATHER_TEXEL_PAIRS(_mm256_and_si256(index00, running),                                                 \
+                           _mm256_and_si256(_mm256_add_epi32(index00, ni), running))                           \
+  TEXEL_TRILINEAR_Q15_TEXELS                                                                                   \
+  const __m256 scale = _mm256_set1_ps(32768.0f);                                                               \
+  const __m256i wa = _mm256_cvttps_epi32(_mm256_mul_ps(a, scale));                                             \
+  const __m256i wb = _mm256_cvttps_epi32(_mm256_mul_ps(b, scale));                                             \
+  const __m256i faLow = _mm256_shuffle_epi8(wa, spreadLow), faHigh = _mm256_shuffle_epi8(wa, spreadHigh);      \
+  const __m256i sumLow = TEXEL_LERP_Q15_256(TEXEL_LERP_Q15_256(q00Low, q10Low, faLow),                         \
+                                            TEXEL_LERP_Q15_256(q01Low, q11Low, faLow),                         \
+                                            _mm256_shuffle_epi8(wb, spreadLow));                               \
+  const __m256i sumHigh = TEXEL_LERP_Q15_256(TEXEL_LERP_Q15_256(q00High, q10High, faHigh),                     \
+                                             TEXEL_LERP_Q15_256(q01High, q11High, faHigh),                     \
+                                             _mm256_shuffle_epi8(wb, spreadHigh));                             \
+  /* as floats: quad 0's lanes 0, 1 and 2, 3 from the low halves, quad 1's from the high */                    \
+  if (const unsigned lanes = pairLanes & 0xfu) {                                                               \
+    vec4* const out = pairOut;                                                                                 \
+    TEXEL_STORE_LANES(TEXEL_Q15_TO_FLOAT(_mm256_castsi256_si128(sumLow)),                                      \
+                      TEXEL_Q15_TO_FLOAT(_mm256_castsi256_si128(sumHigh)))                                     \
+  }                                                                                                            \
+  if (const unsigned lanes = pairLanes >> 4) {                                                                 \
+    vec4* const out = pairOut + 4;                                                                             \
+    TEXEL_STORE_LANES(TEXEL_Q15_TO_FLOAT(_mm256_extracti128_si256(sumLow, 1)),                                 \
+                      TEXEL_Q15_TO_FLOAT(_mm256_extracti128_si256(sumHigh, 1)))                                \
+  }                                                                                                            \
+  return true;
+
+__attribute__((target("avx2"))) bool bilinearQuadPairCubeAvx2(const CubeLevelRgba8 levels[2],
+                                                              const CubeQuadLanes quads[2], unsigned pairLanes,
+                                                              vec4* pairOut) {
+  TEXEL_BILINEAR_QUAD_PAIR_CUBE
+}
+
+__attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[2],
+                                                                                      const CubeQuadLanes quads[2],
+                                                                                      unsigned pairLanes, vec4* pairOut) {
+  TEXEL_BILINEAR_QUAD_PAIR_CUBE
+}
+
+#undef TEXEL_BILINEAR_QUAD_PAIR_CUBE
 #undef TEXEL_TRILINEAR_QUAD_CUBE
 #undef TEXEL_TRILINEAR_FILTER_AND_BLEND
 #undef TEXEL_TRILINEAR_Q15_TEXELS
@@ -620,6 +702,9 @@ bool trilinearQuadCubeAvx512(CubeLevelRgba8, CubeLevelRgba8, const int*, const f
                              unsigned, vec4*) {
   return false;
 }
+
+bool bilinearQuadPairCubeAvx2(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) { return false; }
+bool bilinearQuadPairCubeAvx512(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) { return false; }
 
 void bilinearQuadRgba8Avx2(const uint32_t texels[16], const float a[4], const float b[4], unsigned lanes,
                            vec4 out[4]) {

@@ -272,6 +272,35 @@ inline bool trilinearQuadPairCube(const CubeLevelRgba8 levels[4], const CubeQuad
   return false;
 }
 
+// GL_LINEAR on one level of a cube map for two quads' lanes whose footprints all lie inside
+// their faces: quad q (quads[q]'s faces and coordinates; its weight is not read; bits 4q ..
+// 4q + 3 of `lanes`) on levels[q]. out[4q + k] is exactly sample.cpp's filterCubeLevel for
+// lane k of quad q (bilinearRgba8 of its footprint), eight footprints to a register; only the
+// running lanes are written (out may hold four vec4 where bits 4-7 are clear). Returns false
+// (nothing written) where trilinearQuadCube would, or without AVX2.
+bool bilinearQuadPairCubeAvx2(const CubeLevelRgba8 levels[2], const CubeQuadLanes quads[2], unsigned lanes,
+                              vec4* out);
+bool bilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[2], const CubeQuadLanes quads[2], unsigned lanes,
+                                vec4* out);
+
+inline bool bilinearQuadPairCube(const CubeLevelRgba8 levels[2], const CubeQuadLanes quads[2], unsigned lanes,
+                                 vec4* out) {
+#if defined(__x86_64__)
+  switch (simd::active()) {
+    case simd::Level::AVX512: return bilinearQuadPairCubeAvx512(levels, quads, lanes, out);
+    case simd::Level::AVX2: return bilinearQuadPairCubeAvx2(levels, quads, lanes, out);
+    case simd::Level::Scalar: break;
+  }
+#endif
+  return false;  // filterCubeLevel in sample.cpp is the reference
+}
+// The same for one quad (lanes 0-3).
+inline bool bilinearQuadCube(CubeLevelRgba8 level, const CubeQuadLanes& quad, unsigned lanes, vec4 out[4]) {
+  const CubeLevelRgba8 levels[2] = {level, level};
+  const CubeQuadLanes quads[2] = {quad, quad};
+  return bilinearQuadPairCube(levels, quads, lanes & 0xfu, out);
+}
+
 
 inline vec4 bilinearRgba8(const uint32_t texels[4], float a, float b) {
 #if defined(__x86_64__)

@@ -252,6 +252,16 @@ struct MipChoice {
   }
 }
 
+// Whether every lambda gives one level choice (§8.14.1): the min filter reads no mipmap and
+// filters within the level as the mag filter does, so that the quad's lambda need not be
+// computed; mipAt then gives baseChoice for any lambda, NaN included.
+[[gnu::always_inline]] inline bool lambdaFree(const SamplerState& s) {
+  return !usesMipmaps(s.minFilter) && linearWithin(s.minFilter) == (s.magFilter == MagFilter::Linear);
+}
+[[gnu::always_inline]] inline MipChoice baseChoice(const Texture& tex, const SamplerState& s) {
+  return {tex.baseLevel(), -1, 0.0f, s.magFilter == MagFilter::Linear};
+}
+
 [[gnu::always_inline]] inline MipChoice chooseMip(const Texture& tex, const SamplerState& s, float lambda) {
   if (std::isnan(lambda)) lambda = 0.0f;
   return mipAt(tex, s, std::clamp(lambda, s.minLod, s.maxLod));
@@ -624,6 +634,20 @@ template <int Count>
   return sampleQuadLevels(tex, s, quadLevels(tex, s, c, bias), c, lanes, out);
 }
 
+// sampleChosen for the lanes of a quad on any 2D texture: an RGBA8 one's (rgba8) by
+// sampleChosenQuadRgba8, another's lane by lane.
+void sampleChosenQuad(const Texture& tex, const SamplerState& s, bool rgba8, const MipChoice& m, const vec2 c[4],
+                      unsigned lanes, vec4 out[4]) {
+  if (rgba8) return sampleChosenQuadRgba8(tex, s, m, c, lanes, out);
+  withDecoder(tex, [&](const auto& decode) {
+    for (int k = 0; k < 4; ++k)
+      if (lanes & (1u << k))
+        out[k] = sampleChosen(m, [&](int lv, bool linear) {
+          return filterLevel2D(tex, tex.level(lv), s, decode, c[k], 0, linear, ivec2(0));
+        });
+  });
+}
+
 // The lanes of a quad: the isotropic lookups share lambda and the levels. Every case but
 // sampleQuadTrilinear's, out of line so that the common case's caller stays small.
 [[gnu::noinline]] void sampleQuad2DGeneral(const Texture& tex, const SamplerState& s, const vec2 c[4], float bias,
@@ -633,6 +657,8 @@ template <int Count>
     for (int k = 0; k < 4; ++k) out[k] = kIncomplete;
     return;
   }
+  const bool rgba8 = !tex.isFloat() && !tex.isSrgb();
+  if (lambdaFree(s)) return sampleChosenQuad(tex, s, rgba8, baseChoice(tex, s), c, lanes, out);
   // As sample2D: lambda from the quad's derivatives.
   const TextureLevel& base = tex.level(tex.baseLevel());
   const vec2 size(float(base.width), float(base.height));
@@ -640,7 +666,6 @@ template <int Count>
   const float px2 = dot(dx, dx), py2 = dot(dy, dy);
   const float lambdaIso = log2Rho(s, std::max(px2, py2)) + s.lodBias + bias;
   const bool minifying = std::clamp(lambdaIso, s.minLod, s.maxLod) > 0.0f;
-  const bool rgba8 = !tex.isFloat() && !tex.isSrgb();
   const bool anisotropic = minifying && s.minFilter != MinFilter::EWA && s.maxAnisotropy > 1.0f && usesMipmaps(s.minFilter);
   if (anisotropic && rgba8) {
     // sample2D's probes: the lanes share the derivatives, so the probes' count, lambda and
@@ -665,15 +690,7 @@ template <int Count>
       if (lanes & (1u << k)) out[k] = sample2D(tex, s, c[k], dPdx, dPdy, bias, 0, ivec2(0), false, 0.0f);
     return;
   }
-  const MipChoice m = chooseMip(tex, s, lambdaIso);
-  if (rgba8) return sampleChosenQuadRgba8(tex, s, m, c, lanes, out);
-  withDecoder(tex, [&](const auto& decode) {
-    for (int k = 0; k < 4; ++k)
-      if (lanes & (1u << k))
-        out[k] = sampleChosen(m, [&](int lv, bool linear) {
-          return filterLevel2D(tex, tex.level(lv), s, decode, c[k], 0, linear, ivec2(0));
-        });
-  });
+  sampleChosenQuad(tex, s, rgba8, chooseMip(tex, s, lambdaIso), c, lanes, out);
 }
 
 void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], float bias, unsigned lanes,
@@ -690,7 +707,8 @@ void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], fl
 }
 
 // Count quads (2 to 4) in the isotropic case (commonIsotropic), each exactly as
-// sampleQuad2DGeneral: each quad's level choice (mipAt, its lambda from quadLambdas); where
+// sampleQuad2DGeneral: each quad's level choice (mipAt, its lambda from quadLambdas; the
+// base level's without a lambda where lambdaFree); where
 // every quad reads one level alone with GL_NEAREST (each its own level), all in one kernel
 // (filter::nearestQuadBatch), and likewise three or four quads with GL_LINEAR on one and the
 // same level (filter::bilinearQuadBatch); otherwise each quad as sampleChosenQuadRgba8 (two
@@ -698,13 +716,15 @@ void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], fl
 template <int Count>
 [[gnu::noinline]] void sampleQuadsIsotropic(const Texture& tex, const SamplerState& s, const vec2* c, float bias,
                                             unsigned lanes, vec4* out) {
-  float lambda[Count];
-  quadLambdas<Count>(tex, s, c, bias, [&](int q, float l) { lambda[q] = l; });
   MipChoice m[Count];
+  if (lambdaFree(s)) {
+    for (int q = 0; q < Count; ++q) m[q] = baseChoice(tex, s);
+  } else {
+    quadLambdas<Count>(tex, s, c, bias, [&](int q, float l) { m[q] = mipAt(tex, s, l); });
+  }
   filter::LevelRgba8 levels[Count];
   bool single = true, sameLevel = true, pow2 = true;
   for (int q = 0; q < Count; ++q) {
-    m[q] = mipAt(tex, s, lambda[q]);
     const TextureLevel& l = tex.level(m[q].level);
     levels[q] = {l.texels.data(), l.width, l.height};
     single = single && m[q].next < 0 && m[q].linear == m[0].linear;
@@ -883,7 +903,8 @@ struct CubeQuadDerivatives {
   }
 };
 
-CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const Vec3x4& r) {
+// withLambda false (a lambdaFree sampler): rho^2 is left 0, its divisions not made.
+CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const Vec3x4& r, bool withLambda) {
   using raster::Lanes4;
   using raster::Mask4;
   using raster::select;
@@ -914,6 +935,18 @@ CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const Vec3x4& r) {
   CubeQuadFaces f;
   (half * (sc * inv + one)).store(f.s);
   (half * (tc * inv + one)).store(f.t);
+  f.positive = positive.bits();
+  auto face = [&](Mask4 major, Mask4 positiveSide, float first) {
+    return select(major, select(positiveSide, Lanes4::splat(first), Lanes4::splat(first + 1.0f)), Lanes4::splat(0.0f));
+  };
+  // The face (table 8.19's order: +X -X +Y -Y +Z -Z), in one store: the kernels load the four
+  // at once, which a store of each would keep waiting.
+  const Lanes4 xFace = select(xPos, zero, one);
+  (face(zMajor, zPos, 4.0f) + face(yMajor, yPos, 2.0f) + select(zMajor | yMajor, zero, xFace)).storeTruncated(f.face);
+  if (!withLambda) {
+    zero.store(f.rho2);
+    return f;
+  }
   // cubeLambda: ds = (dsc |ma| - sc d|ma|) / (2 ma^2), likewise dt, scaled by the base size.
   const Lanes4 denominator = Lanes4::splat(2.0f) * ma * ma, n = Lanes4::splat(float(tex.size(tex.baseLevel())));
   auto squaredLength = [&](const Vec3x4& d) {
@@ -924,14 +957,6 @@ CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const Vec3x4& r) {
   };
   const CubeQuadDerivatives d = CubeQuadDerivatives::of(r);
   raster::maxOf(squaredLength(d.dx), squaredLength(d.dy)).store(f.rho2);
-  f.positive = positive.bits();
-  // The face (table 8.19's order: +X -X +Y -Y +Z -Z), in one store: the kernels load the four
-  // at once, which a store of each would keep waiting.
-  auto face = [&](Mask4 major, Mask4 positiveSide, float first) {
-    return select(major, select(positiveSide, Lanes4::splat(first), Lanes4::splat(first + 1.0f)), Lanes4::splat(0.0f));
-  };
-  const Lanes4 xFace = select(xPos, zero, one);
-  (face(zMajor, zPos, 4.0f) + face(yMajor, yPos, 2.0f) + select(zMajor | yMajor, zero, xFace)).storeTruncated(f.face);
   return f;
 }
 
@@ -980,6 +1005,56 @@ bool sameTrilinearLevels(const TextureCube& tex, const SamplerState& s, const Cu
   (void)tex, (void)s, (void)f, (void)bias, (void)lanes, (void)level, (void)weight;
   return false;
 #endif
+}
+
+// The level choice that every running lane of a quad shares where each reads one level alone
+// (GL_NEAREST or GL_LINEAR within it, no blend): the base level's for a lambdaFree sampler,
+// else each lane's chooseMip, as sampleQuadCubeLaneByLane makes it. Returns false where the
+// lanes' levels or filters differ, a lane blends two levels, or the filter is EWA.
+bool sameSingleLevel(const TextureCube& tex, const SamplerState& s, const CubeQuadFaces& f, float bias,
+                     unsigned lanes, MipChoice& m) {
+  if (lanes == 0 || s.minFilter == MinFilter::EWA) return false;
+  if (lambdaFree(s)) {
+    m = baseChoice(tex, s);
+    return true;
+  }
+  bool first = true;
+  for (int k = 0; k < 4; ++k) {
+    if (!(lanes & (1u << k))) continue;
+    const MipChoice c = chooseMip(tex, s, f.lambda(s, k) + s.lodBias + bias);
+    if (c.next >= 0 || (!first && (c.level != m.level || c.linear != m.linear))) return false;
+    m = c;
+    first = false;
+  }
+  return true;
+}
+
+// GL_NEAREST (eq. 8.9) on one level of an RGBA8 cube map for the running lanes of a quad,
+// exactly filterCubeLevel's: each lane's texel (floorToInt(s n), floorToInt(t n)) on its
+// face, decoded. Returns false (nothing written) where a lane's texel lies outside its face
+// (s or t of 1: cubeTexel's seam rule).
+bool nearestQuadCube(const TextureLevel& l, const CubeQuadFaces& f, unsigned lanes, vec4 out[4]) {
+  const int n = l.width;
+  size_t index[4] = {0, 0, 0, 0};
+  for (int k = 0; k < 4; ++k) {
+    if (!(lanes & (1u << k))) continue;
+    const int i = floorToInt(f.s[k] * float(n)), j = floorToInt(f.t[k] * float(n));
+    if (unsigned(i) >= unsigned(n) || unsigned(j) >= unsigned(n)) return false;
+    index[k] = l.index(i, j, f.face[k]);
+  }
+  for (int k = 0; k < 4; ++k)
+    if (lanes & (1u << k)) out[k] = filter::decodeRgba8(l.texels[index[k]]);
+  return true;
+}
+
+// A quad's running lanes on one level, m (sameSingleLevel), by the kernels: GL_LINEAR's
+// footprints inside their faces in filter::bilinearQuadCube, GL_NEAREST's texels by
+// nearestQuadCube. Returns false (nothing written) where they cannot take a lane.
+bool sampleQuadCubeLevel(const TextureCube& tex, const MipChoice& m, const CubeQuadFaces& f, unsigned lanes,
+                         vec4 out[4]) {
+  const TextureLevel& l = tex.levelInUse(m.level);
+  if (!m.linear) return nearestQuadCube(l, f, lanes, out);
+  return filter::bilinearQuadCube({l.texels.data(), l.width}, {f.face, f.s, f.t, nullptr}, lanes, out);
 }
 
 // sampleQuadCube's lanes one at a time: each lane's own level choice, the footprints inside
@@ -1075,6 +1150,8 @@ void sampleQuadCubeFaces(const TextureCube& tex, const SamplerState& s, const Cu
     if (filter::trilinearQuadCube({lower.texels.data(), lower.width}, {upper.texels.data(), upper.width},
                                   faces.face, faces.s, faces.t, weight, lanes, out))
       return;
+  } else if (MipChoice m; sameSingleLevel(tex, s, faces, bias, lanes, m) && sampleQuadCubeLevel(tex, m, faces, lanes, out)) {
+    return;
   }
   sampleQuadCubeLaneByLane(tex, s, faces, bias, lanes, out);
 }
@@ -1099,11 +1176,12 @@ void sampleQuadCube(const TextureCube& tex, const SamplerState& s, const Vec3x4&
       if (lanes & (1u << k)) out[k] = textureGrad(tex, s, r.lane(k), dx, dy, bias);
     return;
   }
-  sampleQuadCubeFaces(tex, s, cubeQuadFaces(tex, r), bias, lanes, out);
+  sampleQuadCubeFaces(tex, s, cubeQuadFaces(tex, r, !lambdaFree(s)), bias, lanes, out);
 }
 
 // Two quads (lanes 0-3 and 4-7): where both are the common case, each quad's lanes blending
 // one pair of levels, all sixteen footprints in one kernel (filter::trilinearQuadPairCube);
+// where each reads one level with GL_LINEAR, both quads' eight in filter::bilinearQuadPairCube;
 // otherwise each quad as sampleQuadCube.
 void sampleQuadPairCube(const TextureCube& tex, const SamplerState& s, const Vec3x4 r[2], float bias,
                         unsigned lanes, vec4 out[8]) {
@@ -1112,7 +1190,8 @@ void sampleQuadPairCube(const TextureCube& tex, const SamplerState& s, const Vec
     sampleQuadCube(tex, s, r[1], bias, (lanes >> 4) & 0xfu, out + 4);
     return;
   }
-  const CubeQuadFaces faces[2] = {cubeQuadFaces(tex, r[0]), cubeQuadFaces(tex, r[1])};
+  const bool withLambda = !lambdaFree(s);
+  const CubeQuadFaces faces[2] = {cubeQuadFaces(tex, r[0], withLambda), cubeQuadFaces(tex, r[1], withLambda)};
   const unsigned quadLanes[2] = {lanes & 0xfu, (lanes >> 4) & 0xfu};
   int level[2];
   float weight[8];
@@ -1127,9 +1206,30 @@ void sampleQuadPairCube(const TextureCube& tex, const SamplerState& s, const Vec
     const filter::CubeQuadLanes quads[2] = {{faces[0].face, faces[0].s, faces[0].t, weight},
                                             {faces[1].face, faces[1].s, faces[1].t, weight + 4}};
     if (filter::trilinearQuadPairCube(levels, quads, lanes, out)) return;
+    for (int q = 0; q < 2; ++q)
+      if (quadLanes[q]) sampleQuadCubeFaces(tex, s, faces[q], bias, quadLanes[q], out + 4 * q);
+    return;
   }
-  for (int q = 0; q < 2; ++q)
-    if (quadLanes[q]) sampleQuadCubeFaces(tex, s, faces[q], bias, quadLanes[q], out + 4 * q);
+  // Each quad on one level alone (sameSingleLevel): both quads' GL_LINEAR footprints in one
+  // kernel, else each quad's by sampleQuadCubeLevel; any other quad as sampleQuadCubeFaces.
+  MipChoice m[2];
+  const bool single[2] = {sameSingleLevel(tex, s, faces[0], bias, quadLanes[0], m[0]),
+                          sameSingleLevel(tex, s, faces[1], bias, quadLanes[1], m[1])};
+  if (single[0] && single[1] && m[0].linear && m[1].linear) {
+    const TextureLevel &l0 = tex.levelInUse(m[0].level), &l1 = tex.levelInUse(m[1].level);
+    const filter::CubeLevelRgba8 levels[2] = {{l0.texels.data(), l0.width}, {l1.texels.data(), l1.width}};
+    const filter::CubeQuadLanes quads[2] = {{faces[0].face, faces[0].s, faces[0].t, nullptr},
+                                            {faces[1].face, faces[1].s, faces[1].t, nullptr}};
+    if (filter::bilinearQuadPairCube(levels, quads, lanes, out)) return;
+  }
+  for (int q = 0; q < 2; ++q) {
+    if (!quadLanes[q]) continue;
+    if (!single[q]) {  // the quad may still blend one pair of levels
+      sampleQuadCubeFaces(tex, s, faces[q], bias, quadLanes[q], out + 4 * q);
+    } else if (!sampleQuadCubeLevel(tex, m[q], faces[q], quadLanes[q], out + 4 * q)) {
+      sampleQuadCubeLaneByLane(tex, s, faces[q], bias, quadLanes[q], out + 4 * q);
+    }
+  }
 }
 
 template <class T>

@@ -310,8 +310,8 @@ TEST(QuadPairs, EverySamplerAndFormatGivesTwoQuads) {
     for (const NamedSampler& s : samplers()) expectPairsMatch(*tex, s, 300, ++seed);
 }
 
-// The same for cube maps (textureQuadPair on a TextureCube; the AVX-512 kernel
-// trilinearQuadPairCube), with the directions given lane by lane or across the lanes: quads
+// The same for cube maps (textureQuadPair on a TextureCube; the kernels trilinearQuadPairCube
+// and, for one level a quad, bilinearQuadPairCube), with the directions given lane by lane or across the lanes: quads
 // of directions all round the cube, footprints from well inside a face to across its edges
 // and corners (the per-footprint path), lambda from magnified to beyond the last level,
 // GL_TEXTURE_CUBE_MAP_SEAMLESS on and off.
@@ -371,7 +371,11 @@ TEST(QuadPairs, CubeMapPairsAreTwoQuadsOnEverySimdLevel) {
   for (int n = 0; n < 6000; ++n) {
     SamplerState s;
     s.cubeMapSeamless = make.integer(0, 3) != 0;
-    if (make.integer(0, 9) == 0) s.minFilter = MinFilter::LinearMipmapNearest;
+    if (make.integer(0, 2) == 0) {  // now and then another filter: one level a quad (bilinearQuadPairCube), GL_NEAREST
+      s.minFilter = make.pick({MinFilter::Nearest, MinFilter::Linear, MinFilter::NearestMipmapNearest,
+                               MinFilter::LinearMipmapNearest, MinFilter::NearestMipmapLinear, MinFilter::EWA});
+      s.magFilter = make.pick({MagFilter::Nearest, MagFilter::Linear});
+    }
     vec3 r[8];
     for (int q = 0; q < 2; ++q) {
       // A direction anywhere (every face), a footprint of 2^k texels of the base level

@@ -87,19 +87,20 @@ TEST(SimdPaths, QuadLookupsEqualEachLanesTextureGrad) {
     for (MinFilter min : {MinFilter::Nearest, MinFilter::Linear, MinFilter::NearestMipmapNearest,
                           MinFilter::LinearMipmapNearest, MinFilter::NearestMipmapLinear, MinFilter::LinearMipmapLinear,
                           MinFilter::EWA}) {
-      for (bool mixed : {false, true}) {  // and GL_REPEAT with GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER with GL_REPEAT
-        if (mixed && wrap != Wrap::Repeat && wrap != Wrap::ClampToBorder) continue;
-        SamplerState s;
-        s.wrapS = wrap;
-        s.wrapT = !mixed ? wrap : wrap == Wrap::Repeat ? Wrap::ClampToEdge : Wrap::Repeat;
-        s.minFilter = min;
-        s.magFilter = min == MinFilter::Nearest ? MagFilter::Nearest : MagFilter::Linear;
-        s.borderColor = vec4(0.25f, 0.5f, 0.75f, 1.0f);
-        states.push_back(s);
-        s.maxAnisotropy = 4.0f;
-        s.lodBias = 0.3f;
-        states.push_back(s);
-      }
+      for (bool mixed : {false, true})  // and GL_REPEAT with GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER with GL_REPEAT
+        for (MagFilter mag : {MagFilter::Nearest, MagFilter::Linear}) {  // the same filter on both sides of lambda 0, or not
+          if (mixed && wrap != Wrap::Repeat && wrap != Wrap::ClampToBorder) continue;
+          SamplerState s;
+          s.wrapS = wrap;
+          s.wrapT = !mixed ? wrap : wrap == Wrap::Repeat ? Wrap::ClampToEdge : Wrap::Repeat;
+          s.minFilter = min;
+          s.magFilter = mag;
+          s.borderColor = vec4(0.25f, 0.5f, 0.75f, 1.0f);
+          states.push_back(s);
+          s.maxAnisotropy = 4.0f;
+          s.lodBias = 0.3f;
+          states.push_back(s);
+        }
     }
   for (simd::Level level : {simd::Level::Scalar, simd::Level::AVX2, simd::Level::AVX512}) {
     if (int(level) > int(simd::supported())) continue;
@@ -198,33 +199,34 @@ TEST(SimdPaths, CubeQuadLookupsEqualEachLanesTextureGrad) {
   for (MinFilter min : {MinFilter::Nearest, MinFilter::Linear, MinFilter::NearestMipmapNearest,
                         MinFilter::LinearMipmapNearest, MinFilter::NearestMipmapLinear, MinFilter::LinearMipmapLinear,
                         MinFilter::EWA})
-    for (bool seamless : {true, false}) {
-      SamplerState s;
-      s.wrapS = s.wrapT = Wrap::ClampToEdge;
-      s.minFilter = min;
-      s.magFilter = min == MinFilter::Nearest ? MagFilter::Nearest : MagFilter::Linear;
-      s.cubeMapSeamless = seamless;
-      states.push_back(s);
-      s.lodBias = -0.7f;
-      states.push_back(s);
-      // The level choice of the common case, decided four lanes at once, honours the LOD
-      // clamps (a range, and one that pins lambda) and the sampler's log2.
-      s.minLod = 0.5f;
-      s.maxLod = 2.25f;
-      states.push_back(s);
-      s.minLod = s.maxLod = 1.5f;
-      states.push_back(s);
-      s.minLod = -1000.0f;
-      s.maxLod = 1000.0f;
-      s.lodLog2 = LodLog2::Exact;
-      states.push_back(s);
-      if (!seamless) {  // each face alone: the wrap modes decide at its edges
-        s.lodLog2 = LodLog2::Llvmpipe;
-        s.wrapS = Wrap::Repeat;
-        s.wrapT = Wrap::ClampToBorder;
+    for (bool seamless : {true, false})
+        for (MagFilter mag : {MagFilter::Nearest, MagFilter::Linear}) {  // lambda-free (GL_NEAREST, GL_LINEAR) or not
+        SamplerState s;
+        s.wrapS = s.wrapT = Wrap::ClampToEdge;
+        s.minFilter = min;
+        s.magFilter = mag;
+        s.cubeMapSeamless = seamless;
         states.push_back(s);
+        s.lodBias = -0.7f;
+        states.push_back(s);
+        // The level choice of the common case, decided four lanes at once, honours the LOD
+        // clamps (a range, and one that pins lambda) and the sampler's log2.
+        s.minLod = 0.5f;
+        s.maxLod = 2.25f;
+        states.push_back(s);
+        s.minLod = s.maxLod = 1.5f;
+        states.push_back(s);
+        s.minLod = -1000.0f;
+        s.maxLod = 1000.0f;
+        s.lodLog2 = LodLog2::Exact;
+        states.push_back(s);
+        if (!seamless) {  // each face alone: the wrap modes decide at its edges
+          s.lodLog2 = LodLog2::Llvmpipe;
+          s.wrapS = Wrap::Repeat;
+          s.wrapT = Wrap::ClampToBorder;
+          states.push_back(s);
+        }
       }
-    }
   for (simd::Level level : {simd::Level::Scalar, simd::Level::AVX2, simd::Level::AVX512}) {
     if (int(level) > int(simd::supported())) continue;
     simd::setLevel(level);
