@@ -965,12 +965,13 @@ CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const Vec3x4& r, bool withLa
 // (with the biases, clamped) strictly between 0 and the last level with one whole part and a
 // fraction: then each lane blends levels `level` and `level + 1` by weight[k], what chooseMip
 // gives it, by the same operations. Returns false, having written nothing, otherwise.
-bool sameTrilinearLevels(const TextureCube& tex, const SamplerState& s, const CubeQuadFaces& f, float bias,
-                         unsigned lanes, int& level, float weight[4]) {
 #if defined(__SSE2__)
-  if (lanes == 0 || s.minFilter != MinFilter::LinearMipmapLinear || s.lodLog2 != LodLog2::Llvmpipe ||
-      (f.positive & lanes) != lanes ||
-      !(s.minLod <= s.maxLod))
+// The lanes' lambda (with the biases, clamped) four at once, as chooseMip receives it from
+// faces.lambda: log2Rho's fastlog2, every running lane's rho^2 normal and positive and its
+// lambda not NaN (chooseMip's), and std::clamp(lambda, minLod, maxLod) with minLod <= maxLod.
+// Returns false otherwise.
+bool cubeLambdas(const SamplerState& s, const CubeQuadFaces& f, float bias, unsigned lanes, __m128& out) {
+  if (lanes == 0 || s.lodLog2 != LodLog2::Llvmpipe || (f.positive & lanes) != lanes || !(s.minLod <= s.maxLod))
     return false;
   const __m128i bits = _mm_castps_si128(_mm_loadu_ps(f.rho2));
   const __m128i biased = _mm_srli_epi32(bits, 23);  // the sign bit too: negative rho^2 is >= 256
@@ -984,9 +985,17 @@ bool sameTrilinearLevels(const TextureCube& tex, const SamplerState& s, const Cu
   __m128 lambda = _mm_mul_ps(_mm_set1_ps(0.5f),
                              _mm_add_ps(_mm_cvtepi32_ps(_mm_sub_epi32(biased, _mm_set1_epi32(127))), fraction));
   lambda = _mm_add_ps(_mm_add_ps(lambda, _mm_set1_ps(s.lodBias)), _mm_set1_ps(bias));
-  // chooseMip: NaN is left to it; std::clamp(lambda, minLod, maxLod) with minLod <= maxLod
   if (unsigned(_mm_movemask_ps(_mm_cmpunord_ps(lambda, lambda))) & lanes) return false;
-  lambda = _mm_min_ps(_mm_max_ps(lambda, _mm_set1_ps(s.minLod)), _mm_set1_ps(s.maxLod));
+  out = _mm_min_ps(_mm_max_ps(lambda, _mm_set1_ps(s.minLod)), _mm_set1_ps(s.maxLod));
+  return true;
+}
+#endif
+
+bool sameTrilinearLevels(const TextureCube& tex, const SamplerState& s, const CubeQuadFaces& f, float bias,
+                         unsigned lanes, int& level, float weight[4]) {
+#if defined(__SSE2__)
+  __m128 lambda;
+  if (s.minFilter != MinFilter::LinearMipmapLinear || !cubeLambdas(s, f, bias, lanes, lambda)) return false;
   const float top = float(tex.lastLevel() - tex.baseLevel());
   const __m128i whole = _mm_cvttps_epi32(lambda);
   const __m128 frac = _mm_sub_ps(lambda, _mm_cvtepi32_ps(whole));
@@ -1018,6 +1027,30 @@ bool sameSingleLevel(const TextureCube& tex, const SamplerState& s, const CubeQu
     m = baseChoice(tex, s);
     return true;
   }
+#if defined(__SSE2__)
+  // GL_*_MIPMAP_NEAREST with every running lane minified, four lanes at once: eq. 8.12's
+  // d = 0 for lambda <= 1/2, else ceil(lambda + 1/2) - 1, the level min(base + d, last) (mipAt).
+  __m128 lambda;
+  if ((s.minFilter == MinFilter::NearestMipmapNearest || s.minFilter == MinFilter::LinearMipmapNearest) &&
+      cubeLambdas(s, f, bias, lanes, lambda)) {
+    const __m128 minified = _mm_and_ps(_mm_cmpgt_ps(lambda, _mm_setzero_ps()), _mm_cmplt_ps(lambda, _mm_set1_ps(8388608.0f)));
+    if ((unsigned(_mm_movemask_ps(minified)) & lanes) == lanes) {
+      const __m128 up = _mm_add_ps(lambda, _mm_set1_ps(0.5f));  // in (1/2, 2^23]: truncation is exact
+      const __m128 whole = _mm_cvtepi32_ps(_mm_cvttps_epi32(up));
+      const __m128 ceil = _mm_add_ps(whole, _mm_and_ps(_mm_cmplt_ps(whole, up), _mm_set1_ps(1.0f)));
+      const __m128 d = _mm_andnot_ps(_mm_cmple_ps(lambda, _mm_set1_ps(0.5f)), _mm_sub_ps(ceil, _mm_set1_ps(1.0f)));
+      alignas(16) int levels[4];
+      _mm_store_si128(reinterpret_cast<__m128i*>(levels),
+                      _mm_cvttps_epi32(_mm_min_ps(_mm_add_ps(_mm_set1_ps(float(tex.baseLevel())), d),
+                                                  _mm_set1_ps(float(tex.lastLevel())))));
+      const int level = levels[std::countr_zero(lanes)];
+      for (int k = 0; k < 4; ++k)
+        if ((lanes & (1u << k)) && levels[k] != level) return false;
+      m = {level, -1, 0.0f, s.minFilter == MinFilter::LinearMipmapNearest};
+      return true;
+    }
+  }
+#endif
   bool first = true;
   for (int k = 0; k < 4; ++k) {
     if (!(lanes & (1u << k))) continue;
