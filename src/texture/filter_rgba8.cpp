@@ -428,28 +428,28 @@ bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int chann
   TEXEL_STORE_LANES(blendedLow, blendedHigh)                                                                  \
   return true;
 
-// The body of trilinearQuad for both AVX targets: lanes 0-3 of each 256-bit register are
-// the quad's lanes on the lower level, lanes 4-7 the same lanes on the upper.
-#define TEXEL_TRILINEAR_QUAD                                                                                    \
-  const __m128 cx4 = _mm_setr_ps(c[0].x, c[1].x, c[2].x, c[3].x), cy4 = _mm_setr_ps(c[0].y, c[1].y, c[2].y, c[3].y); \
-  const __m256 cx = _mm256_set_m128(cx4, cx4), cy = _mm256_set_m128(cy4, cy4);                                \
+// The front half of the two-level kernels (trilinearQuad, bilinearQuadPair): from the
+// coordinates cx, cy (lanes 0-3 on `lower`, 4-7 on `upper`) and the lanes running8 that run
+// (bits 0-7), the footprints' fractions a, b and their Q15 texels (TEXEL_TRILINEAR_Q15_TEXELS),
+// the border colour put in for GL_CLAMP_TO_BORDER; returns false where a running lane is out
+// of range.
+#define TEXEL_TWO_LEVEL_FOOTPRINTS                                                                            \
   const float wl = float(lower.width), wu = float(upper.width), hl = float(lower.height), hu = float(upper.height); \
   const __m256 half = _mm256_set1_ps(0.5f);                                                                   \
   const __m256 x0 = _mm256_sub_ps(_mm256_mul_ps(cx, _mm256_setr_ps(wl, wl, wl, wl, wu, wu, wu, wu)), half);   \
   const __m256 y0 = _mm256_sub_ps(_mm256_mul_ps(cy, _mm256_setr_ps(hl, hl, hl, hl, hu, hu, hu, hu)), half);   \
   /* floorToInt's range, |x| < 2^30 (false for NaN), or the remainder's, on every lane that runs, on */       \
   /* both levels; the lanes that do not run and lie outside it are moved to 0 */                              \
-  const WrapAxis8 wrapX = RepeatPow2 ? repeatPow2Axis8(lower.width, upper.width)                             \
-                                     : wrapAxis8(wrap.s, lower.width, upper.width);                            \
-  const WrapAxis8 wrapY = RepeatPow2 ? repeatPow2Axis8(lower.height, upper.height)                           \
-                                     : wrapAxis8(wrap.t, lower.height, upper.height);                          \
+  const WrapAxis8 wrapX = RepeatPow2 ? repeatPow2Axis8(lower.width, upper.width)                              \
+                                     : wrapAxis8(wrap.s, lower.width, upper.width);                           \
+  const WrapAxis8 wrapY = RepeatPow2 ? repeatPow2Axis8(lower.height, upper.height)                            \
+                                     : wrapAxis8(wrap.t, lower.height, upper.height);                         \
   const bool remainders = wrapX.remainder || wrapY.remainder;                                                 \
   const __m256 absMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));                                  \
   const __m256 range = _mm256_set1_ps(remainders ? kRemainderRange : 1073741824.0f);                          \
-  const __m256 inside = _mm256_and_ps(_mm256_cmp_ps(_mm256_and_ps(x0, absMask), range, _CMP_LT_OQ),            \
-                                      _mm256_cmp_ps(_mm256_and_ps(y0, absMask), range, _CMP_LT_OQ));           \
-  const unsigned both = (lanes & 0xfu) | (lanes & 0xfu) << 4;                                                 \
-  if ((unsigned(_mm256_movemask_ps(inside)) & both) != both) return false;                                     \
+  const __m256 inside = _mm256_and_ps(_mm256_cmp_ps(_mm256_and_ps(x0, absMask), range, _CMP_LT_OQ),           \
+                                      _mm256_cmp_ps(_mm256_and_ps(y0, absMask), range, _CMP_LT_OQ));          \
+  if ((unsigned(_mm256_movemask_ps(inside)) & running8) != running8) return false;                            \
   const __m256 x = RepeatPow2 ? x0 : _mm256_and_ps(x0, inside), y = RepeatPow2 ? y0 : _mm256_and_ps(y0, inside); \
   /* floor: truncate, then step down where that went up */                                                    \
   const __m256i tx = _mm256_cvttps_epi32(x), ty = _mm256_cvttps_epi32(y);                                     \
@@ -458,36 +458,36 @@ bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int chann
   /* fracOf: x - floor(x) where it lies in [0, 1), else 0 */                                                  \
   const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();                                        \
   __m256 a = _mm256_sub_ps(x, _mm256_cvtepi32_ps(i0)), b = _mm256_sub_ps(y, _mm256_cvtepi32_ps(j0));          \
-  a = _mm256_and_ps(a, _mm256_and_ps(_mm256_cmp_ps(a, zero, _CMP_GE_OQ), _mm256_cmp_ps(a, one, _CMP_LT_OQ)));  \
-  b = _mm256_and_ps(b, _mm256_and_ps(_mm256_cmp_ps(b, zero, _CMP_GE_OQ), _mm256_cmp_ps(b, one, _CMP_LT_OQ)));  \
+  a = _mm256_and_ps(a, _mm256_and_ps(_mm256_cmp_ps(a, zero, _CMP_GE_OQ), _mm256_cmp_ps(a, one, _CMP_LT_OQ))); \
+  b = _mm256_and_ps(b, _mm256_and_ps(_mm256_cmp_ps(b, zero, _CMP_GE_OQ), _mm256_cmp_ps(b, one, _CMP_LT_OQ))); \
   /* the wrapped texel coordinates on each level (table 8.20); then the four texels of each footprint */      \
   const __m256i ones = _mm256_set1_epi32(1);                                                                  \
-  const __m256i ia = wrapTexels(wrapX, i0), ib = wrapTexels(wrapX, _mm256_add_epi32(i0, ones));                \
-  /* the rows' first texels: j * width, a shift where the widths are powers of two */                       \
-  const __m256i widthShift = halves(__builtin_ctz(unsigned(lower.width)), __builtin_ctz(unsigned(upper.width)));  \
-  const __m256i ja = wrapTexels(wrapY, j0), jb = wrapTexels(wrapY, _mm256_add_epi32(j0, ones));                \
+  const __m256i ia = wrapTexels(wrapX, i0), ib = wrapTexels(wrapX, _mm256_add_epi32(i0, ones));               \
+  /* the rows' first texels: j * width, a shift where the widths are powers of two */                         \
+  const __m256i widthShift = halves(__builtin_ctz(unsigned(lower.width)), __builtin_ctz(unsigned(upper.width))); \
+  const __m256i ja = wrapTexels(wrapY, j0), jb = wrapTexels(wrapY, _mm256_add_epi32(j0, ones));               \
   const __m256i ra = RepeatPow2 ? _mm256_sllv_epi32(ja, widthShift) : _mm256_mullo_epi32(ja, wrapX.n);        \
   const __m256i rb = RepeatPow2 ? _mm256_sllv_epi32(jb, widthShift) : _mm256_mullo_epi32(jb, wrapX.n);        \
   const int* baseLower = reinterpret_cast<const int*>(lower.texels);                                          \
   const int* baseUpper = reinterpret_cast<const int*>(upper.texels);                                          \
-  __m256i t00, t10, t01, t11; /* the lower level's texels in lanes 0-3, the upper's in 4-7 */                \
+  __m256i t00, t10, t01, t11; /* the lower level's texels in lanes 0-3, the upper's in 4-7 */                 \
   if (unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(ib, _mm256_add_epi32(ia, ones))))) == 0xffu) { \
     /* every lane's (i0, j) and (i0 + 1, j) are neighbours in memory */                                       \
-    TEXEL_GATHER_TEXEL_PAIRS(_mm256_add_epi32(ra, ia), _mm256_add_epi32(rb, ia))                               \
+    TEXEL_GATHER_TEXEL_PAIRS(_mm256_add_epi32(ra, ia), _mm256_add_epi32(rb, ia))                              \
   } else {                                                                                                    \
     __m256i t[4];                                                                                             \
-    const __m256i index[4] = {_mm256_add_epi32(ra, ia), _mm256_add_epi32(ra, ib), _mm256_add_epi32(rb, ia),      \
+    const __m256i index[4] = {_mm256_add_epi32(ra, ia), _mm256_add_epi32(ra, ib), _mm256_add_epi32(rb, ia),   \
                               _mm256_add_epi32(rb, ib)};                                                      \
     for (int n = 0; n < 4; ++n)                                                                               \
       t[n] = _mm256_set_m128i(_mm_i32gather_epi32(baseUpper, _mm256_extracti128_si256(index[n], 1), 4),       \
-                              _mm_i32gather_epi32(baseLower, _mm256_castsi256_si128(index[n]), 4));            \
+                              _mm_i32gather_epi32(baseLower, _mm256_castsi256_si128(index[n]), 4));           \
     t00 = t[0], t10 = t[1], t01 = t[2], t11 = t[3];                                                           \
   }                                                                                                           \
   TEXEL_TRILINEAR_Q15_TEXELS                                                                                  \
   if (!RepeatPow2 && (wrap.s == Wrap::ClampToBorder || wrap.t == Wrap::ClampToBorder)) {                      \
     /* GL_CLAMP_TO_BORDER: a texel outside its level (i or j outside [0, n)) is the border colour */          \
-    const __m256i outI0 = outsideLevel(wrapX, i0), outI1 = outsideLevel(wrapX, _mm256_add_epi32(i0, ones));     \
-    const __m256i outJ0 = outsideLevel(wrapY, j0), outJ1 = outsideLevel(wrapY, _mm256_add_epi32(j0, ones));     \
+    const __m256i outI0 = outsideLevel(wrapX, i0), outI1 = outsideLevel(wrapX, _mm256_add_epi32(i0, ones));   \
+    const __m256i outJ0 = outsideLevel(wrapY, j0), outJ1 = outsideLevel(wrapY, _mm256_add_epi32(j0, ones));   \
     const __m256i out00 = _mm256_or_si256(outI0, outJ0), out10 = _mm256_or_si256(outI1, outJ0);               \
     const __m256i out01 = _mm256_or_si256(outI0, outJ1), out11 = _mm256_or_si256(outI1, outJ1);               \
     const __m256i borderColor = _mm256_set1_epi64x((long long)wrap.border);                                   \
@@ -499,7 +499,15 @@ bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int chann
     TEXEL_BORDER_SELECT(q01High, out01, spreadHigh);                                                          \
     TEXEL_BORDER_SELECT(q11Low, out11, spreadLow);                                                            \
     TEXEL_BORDER_SELECT(q11High, out11, spreadHigh);                                                          \
-  }                                                                                                           \
+  }
+
+// The body of trilinearQuad for both AVX targets: lanes 0-3 of each 256-bit register are
+// the quad's lanes on the lower level, lanes 4-7 the same lanes on the upper.
+#define TEXEL_TRILINEAR_QUAD                                                                                  \
+  const __m128 cx4 = _mm_setr_ps(c[0].x, c[1].x, c[2].x, c[3].x), cy4 = _mm_setr_ps(c[0].y, c[1].y, c[2].y, c[3].y); \
+  const __m256 cx = _mm256_set_m128(cx4, cx4), cy = _mm256_set_m128(cy4, cy4);                                \
+  const unsigned running8 = (lanes & 0xfu) | (lanes & 0xfu) << 4;                                             \
+  TEXEL_TWO_LEVEL_FOOTPRINTS                                                                                  \
   const __m128 wLower = _mm_set1_ps(1.0f - weight), wUpper = _mm_set1_ps(weight);                             \
   TEXEL_TRILINEAR_FILTER_AND_BLEND
 
@@ -528,6 +536,68 @@ bool trilinearQuadAvx512(LevelRgba8 lower, LevelRgba8 upper, const QuadWrap& wra
   TEXEL_KERNEL_FOR(trilinearQuadAvx512W, wrap, lower, upper, weight, c, lanes, out)
 }
 
+// The second half of the kernels of two quads on one level each (bilinearQuadPair,
+// bilinearQuadPairCube): the eight footprints filtered as TEXEL_TRILINEAR_FILTER_AND_BLEND
+// filters each level, without the blend: quad 0's lanes from the registers' low halves, quad
+// 1's from the high, written to pairOut[0..3] and pairOut[4..7] for the lanes of pairLanes.
+#define TEXEL_FILTER_AND_STORE_PAIR                                                                           \
+  const __m256 scale = _mm256_set1_ps(32768.0f);                                                              \
+  const __m256i wa = _mm256_cvttps_epi32(_mm256_mul_ps(a, scale));                                            \
+  const __m256i wb = _mm256_cvttps_epi32(_mm256_mul_ps(b, scale));                                            \
+  const __m256i faLow = _mm256_shuffle_epi8(wa, spreadLow), faHigh = _mm256_shuffle_epi8(wa, spreadHigh);     \
+  const __m256i sumLow = TEXEL_LERP_Q15_256(TEXEL_LERP_Q15_256(q00Low, q10Low, faLow),                        \
+                                            TEXEL_LERP_Q15_256(q01Low, q11Low, faLow),                        \
+                                            _mm256_shuffle_epi8(wb, spreadLow));                              \
+  const __m256i sumHigh = TEXEL_LERP_Q15_256(TEXEL_LERP_Q15_256(q00High, q10High, faHigh),                    \
+                                             TEXEL_LERP_Q15_256(q01High, q11High, faHigh),                    \
+                                             _mm256_shuffle_epi8(wb, spreadHigh));                            \
+  if (const unsigned lanes = pairLanes & 0xfu) {                                                              \
+    vec4* const out = pairOut;                                                                                \
+    TEXEL_STORE_LANES(TEXEL_Q15_TO_FLOAT(_mm256_castsi256_si128(sumLow)),                                     \
+                      TEXEL_Q15_TO_FLOAT(_mm256_castsi256_si128(sumHigh)))                                    \
+  }                                                                                                           \
+  if (const unsigned lanes = pairLanes >> 4) {                                                                \
+    vec4* const out = pairOut + 4;                                                                            \
+    TEXEL_STORE_LANES(TEXEL_Q15_TO_FLOAT(_mm256_extracti128_si256(sumLow, 1)),                                \
+                      TEXEL_Q15_TO_FLOAT(_mm256_extracti128_si256(sumHigh, 1)))                               \
+  }                                                                                                           \
+  return true;
+
+// The body of bilinearQuadPair for both AVX targets: lanes 0-3 quad 0's on levels[0], 4-7
+// quad 1's on levels[1], each with its own coordinates.
+#define TEXEL_BILINEAR_QUAD_PAIR                                                                              \
+  const LevelRgba8 lower = levels[0], upper = levels[1];                                                      \
+  const __m256 cx = _mm256_setr_ps(c[0].x, c[1].x, c[2].x, c[3].x, c[4].x, c[5].x, c[6].x, c[7].x);           \
+  const __m256 cy = _mm256_setr_ps(c[0].y, c[1].y, c[2].y, c[3].y, c[4].y, c[5].y, c[6].y, c[7].y);           \
+  const unsigned running8 = pairLanes & 0xffu;                                                                \
+  TEXEL_TWO_LEVEL_FOOTPRINTS                                                                                  \
+  TEXEL_FILTER_AND_STORE_PAIR
+
+template <bool RepeatPow2>
+__attribute__((target("avx2"))) bool bilinearQuadPairAvx2W(const LevelRgba8 levels[2], const vec2 c[8],
+                                                            unsigned pairLanes, vec4 pairOut[8], const QuadWrap& wrap) {
+  TEXEL_BILINEAR_QUAD_PAIR
+}
+
+template <bool RepeatPow2>
+__attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadPairAvx512W(const LevelRgba8 levels[2],
+                                                                                   const vec2 c[8], unsigned pairLanes,
+                                                                                   vec4 pairOut[8],
+                                                                                   const QuadWrap& wrap) {
+  TEXEL_BILINEAR_QUAD_PAIR
+}
+
+bool bilinearQuadPairAvx2(const LevelRgba8 levels[2], const QuadWrap& wrap, const vec2 c[8], unsigned lanes,
+                          vec4 out[8]) {
+  TEXEL_KERNEL_FOR(bilinearQuadPairAvx2W, wrap, levels, c, lanes, out)
+}
+
+bool bilinearQuadPairAvx512(const LevelRgba8 levels[2], const QuadWrap& wrap, const vec2 c[8], unsigned lanes,
+                            vec4 out[8]) {
+  TEXEL_KERNEL_FOR(bilinearQuadPairAvx512W, wrap, levels, c, lanes, out)
+}
+
+#undef TEXEL_BILINEAR_QUAD_PAIR
 #undef TEXEL_TRILINEAR_QUAD
 #undef TEXEL_KERNEL_FOR
 
@@ -638,28 +708,7 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) bool trilinearQuadCubeAvx51
   TEXEL_GATHER_TEXEL_PAIRS(_mm256_and_si256(index00, running),                                                 \
                            _mm256_and_si256(_mm256_add_epi32(index00, ni), running))                           \
   TEXEL_TRILINEAR_Q15_TEXELS                                                                                   \
-  const __m256 scale = _mm256_set1_ps(32768.0f);                                                               \
-  const __m256i wa = _mm256_cvttps_epi32(_mm256_mul_ps(a, scale));                                             \
-  const __m256i wb = _mm256_cvttps_epi32(_mm256_mul_ps(b, scale));                                             \
-  const __m256i faLow = _mm256_shuffle_epi8(wa, spreadLow), faHigh = _mm256_shuffle_epi8(wa, spreadHigh);      \
-  const __m256i sumLow = TEXEL_LERP_Q15_256(TEXEL_LERP_Q15_256(q00Low, q10Low, faLow),                         \
-                                            TEXEL_LERP_Q15_256(q01Low, q11Low, faLow),                         \
-                                            _mm256_shuffle_epi8(wb, spreadLow));                               \
-  const __m256i sumHigh = TEXEL_LERP_Q15_256(TEXEL_LERP_Q15_256(q00High, q10High, faHigh),                     \
-                                             TEXEL_LERP_Q15_256(q01High, q11High, faHigh),                     \
-                                             _mm256_shuffle_epi8(wb, spreadHigh));                             \
-  /* as floats: quad 0's lanes 0, 1 and 2, 3 from the low halves, quad 1's from the high */                    \
-  if (const unsigned lanes = pairLanes & 0xfu) {                                                               \
-    vec4* const out = pairOut;                                                                                 \
-    TEXEL_STORE_LANES(TEXEL_Q15_TO_FLOAT(_mm256_castsi256_si128(sumLow)),                                      \
-                      TEXEL_Q15_TO_FLOAT(_mm256_castsi256_si128(sumHigh)))                                     \
-  }                                                                                                            \
-  if (const unsigned lanes = pairLanes >> 4) {                                                                 \
-    vec4* const out = pairOut + 4;                                                                             \
-    TEXEL_STORE_LANES(TEXEL_Q15_TO_FLOAT(_mm256_extracti128_si256(sumLow, 1)),                                 \
-                      TEXEL_Q15_TO_FLOAT(_mm256_extracti128_si256(sumHigh, 1)))                                \
-  }                                                                                                            \
-  return true;
+  TEXEL_FILTER_AND_STORE_PAIR
 
 __attribute__((target("avx2"))) bool bilinearQuadPairCubeAvx2(const CubeLevelRgba8 levels[2],
                                                               const CubeQuadLanes quads[2], unsigned pairLanes,
@@ -674,6 +723,7 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadPairCubeAv
 }
 
 #undef TEXEL_BILINEAR_QUAD_PAIR_CUBE
+#undef TEXEL_FILTER_AND_STORE_PAIR
 #undef TEXEL_TRILINEAR_QUAD_CUBE
 #undef TEXEL_TRILINEAR_FILTER_AND_BLEND
 #undef TEXEL_TRILINEAR_Q15_TEXELS
@@ -704,6 +754,8 @@ bool trilinearQuadCubeAvx512(CubeLevelRgba8, CubeLevelRgba8, const int*, const f
 }
 
 bool bilinearQuadPairCubeAvx2(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) { return false; }
+bool bilinearQuadPairAvx2(const LevelRgba8*, const QuadWrap&, const vec2*, unsigned, vec4*) { return false; }
+bool bilinearQuadPairAvx512(const LevelRgba8*, const QuadWrap&, const vec2*, unsigned, vec4*) { return false; }
 bool bilinearQuadPairCubeAvx512(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) { return false; }
 
 void bilinearQuadRgba8Avx2(const uint32_t texels[16], const float a[4], const float b[4], unsigned lanes,

@@ -175,6 +175,29 @@ bool trilinearQuadPairWrapAvx512(const LevelRgba8 levels[4], Wrap s, Wrap t, con
   return false;
 }
 
+// GL_LINEAR for two quads at once, each on its own level: quad q (lanes c[4q .. 4q + 3], bits
+// 4q .. 4q + 3 of `lanes`) on levels[q]. out[4q + k] is exactly what bilinearQuad(levels[q],
+// any channel count, wrap, c + 4q, ...) gives lane k, the eight footprints in 256-bit
+// registers (trilinearQuad's front half, without its blend): two magnified quads of a pair,
+// or two on a texture without mipmaps. In every wrap mode; returns false (nothing written)
+// without AVX2, or where bilinearQuad would return false for either quad.
+bool bilinearQuadPairAvx2(const LevelRgba8 levels[2], const QuadWrap& wrap, const vec2 c[8], unsigned lanes,
+                          vec4 out[8]);
+bool bilinearQuadPairAvx512(const LevelRgba8 levels[2], const QuadWrap& wrap, const vec2 c[8], unsigned lanes,
+                            vec4 out[8]);
+
+[[gnu::always_inline]] inline bool bilinearQuadPair(const LevelRgba8 levels[2], const QuadWrap& wrap,
+                                                   const vec2 c[8], unsigned lanes, vec4 out[8]) {
+#if defined(__x86_64__)
+  switch (simd::active()) {
+    case simd::Level::AVX512: return bilinearQuadPairAvx512(levels, wrap, c, lanes, out);
+    case simd::Level::AVX2: return bilinearQuadPairAvx2(levels, wrap, c, lanes, out);
+    case simd::Level::Scalar: break;
+  }
+#endif
+  return false;
+}
+
 // GL_LINEAR on one level for `count` quads at once (1 to 4): quad q (lanes c[4q .. 4q + 3], bits
 // 4q .. 4q + 3 of `lanes`) on `level`. out[4q + k] is exactly what bilinearQuad(level, any
 // channel count, wrap, c + 4q, ...) gives lane k (a format of fewer channels filters to the

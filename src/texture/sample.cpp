@@ -711,8 +711,10 @@ void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], fl
 // base level's without a lambda where lambdaFree); where
 // every quad reads one level alone with GL_NEAREST (each its own level), all in one kernel
 // (filter::nearestQuadBatch), and likewise three or four quads with GL_LINEAR on one and the
-// same level (filter::bilinearQuadBatch); otherwise each quad as sampleChosenQuadRgba8 (two
-// quads' GL_LINEAR by the quad kernel: faster than the batch of sixteen lanes with eight idle).
+// same level (filter::bilinearQuadBatch), two with GL_LINEAR on a level each in
+// filter::bilinearQuadPair (eight lanes: the batch of sixteen with eight idle was slower than
+// two quad kernels; not for R8, as in sampleQuadPair2D); otherwise each quad as
+// sampleChosenQuadRgba8.
 template <int Count>
 [[gnu::noinline]] void sampleQuadsIsotropic(const Texture& tex, const SamplerState& s, const vec2* c, float bias,
                                             unsigned lanes, vec4* out) {
@@ -735,6 +737,8 @@ template <int Count>
   if (single && !m[0].linear && filter::nearestQuadBatch(levels, wrap, c, Count, lanes, out)) return;
   if (single && m[0].linear && Count > 2 && sameLevel &&
       filter::bilinearQuadBatch(levels[0], wrap, c, Count, lanes, out))
+    return;
+  if (single && m[0].linear && Count == 2 && tex.channels() > 1 && filter::bilinearQuadPair(levels, wrap, c, lanes, out))
     return;
   for (int q = 0; q < Count; ++q)
     sampleChosenQuadRgba8(tex, s, m[q], c + 4 * q, (lanes >> (4 * q)) & 0xfu, out + 4 * q);
@@ -788,7 +792,9 @@ void sampleQuadBatch2D(const Texture& tex, const SamplerState& s, const vec2* c,
 
 // Two quads (lanes 0-3 and 4-7), as sampleQuadBatch2D<2> but written out: the pair kernel's
 // case first, in the fewest instructions (plane's common case; the loops of the general batch
-// were measured 1.6 % slower there).
+// were measured 1.6 % slower there), then two quads on one level each (filter::bilinearQuadPair;
+// an R8 texture's quads by the quad kernel, which filters its one channel alone: bump's two
+// magnified quads were 2.5 % slower in the pair kernel).
 void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8], float bias, unsigned lanes,
                       vec4 out[8]) {
   if (!commonTrilinear(tex, s)) {
@@ -809,6 +815,10 @@ void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8]
                                           {l[3]->texels.data(), l[3]->width, l[3]->height}};
     const float weight[2] = {m[0].weight, m[1].weight};
     if (filter::trilinearQuadPair(levels, wrap, weight, c, lanes, out)) return;
+  } else if (!m[0].blended && !m[1].blended && tex.channels() > 1) {  // each quad on one level: magnified, or past the last
+    const TextureLevel &l0 = tex.levelInUse(m[0].level), &l1 = tex.levelInUse(m[1].level);
+    const filter::LevelRgba8 levels[2] = {{l0.texels.data(), l0.width, l0.height}, {l1.texels.data(), l1.width, l1.height}};
+    if (filter::bilinearQuadPair(levels, wrap, c, lanes, out)) return;
   }
   for (int q = 0; q < 2; ++q) {
     const unsigned quadLanes = (lanes >> (4 * q)) & 0xfu;
