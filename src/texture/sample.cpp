@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <type_traits>
 
@@ -469,6 +470,36 @@ void filterQuadRgba8(const TextureLevel& l, const SamplerState& s, int channels,
   filter::bilinearQuadRgba8(t, a, b, lanes, out);
 }
 
+// GL_NEAREST within two levels blended (eq. 8.13: GL_NEAREST_MIPMAP_LINEAR; m[q].next >= 0,
+// !m[q].linear) for `count` quads (1 or 2) of an RGBA8 texture: each quad's texels on both of
+// its levels as two quads of one filter::nearestQuadBatch, then sampleChosen's blend, exactly
+// what sampleChosenQuadRgba8 gives. Returns false (nothing written) where the kernel does not
+// take them.
+bool nearestBlendedQuads(const Texture& tex, const SamplerState& s, const MipChoice* m, const vec2* c, int count,
+                         unsigned lanes, vec4* out) {
+  filter::LevelRgba8 levels[4];
+  vec2 at[16];
+  unsigned batchLanes = 0;
+  bool pow2 = true;
+  for (int q = 0; q < count; ++q)
+    for (int slot = 0; slot < 2; ++slot) {
+      const TextureLevel& l = tex.level(slot == 0 ? m[q].level : m[q].next);
+      levels[2 * q + slot] = {l.texels.data(), l.width, l.height};
+      pow2 = pow2 && filter::isPow2(l.width) && filter::isPow2(l.height);
+      std::memcpy(at + 8 * q + 4 * slot, c + 4 * q, 4 * sizeof(vec2));
+      batchLanes |= ((lanes >> (4 * q)) & 0xfu) << (8 * q + 4 * slot);
+    }
+  vec4 texels[16];
+  if (!filter::nearestQuadBatch(levels, filter::quadWrap(s.wrapS, s.wrapT, pow2, s.borderColor), at, 2 * count,
+                                batchLanes, texels))
+    return false;
+  for (int q = 0; q < count; ++q)
+    for (int k = 0; k < 4; ++k)
+      if (lanes & (1u << (4 * q + k)))
+        out[4 * q + k] = (1.0f - m[q].weight) * texels[8 * q + k] + m[q].weight * texels[8 * q + 4 + k];
+  return true;
+}
+
 // sampleChosen for the lanes of a quad on an RGBA8 texture: both levels' footprints in one
 // kernel where it can, else each level's four at a time, blended as sampleChosen blends.
 void sampleChosenQuadRgba8(const Texture& tex, const SamplerState& s, const MipChoice& m, const vec2 c[4],
@@ -482,6 +513,8 @@ void sampleChosenQuadRgba8(const Texture& tex, const SamplerState& s, const MipC
                               {upper.texels.data(), upper.width, upper.height},
                               filter::quadWrap(s.wrapS, s.wrapT, pow2, s.borderColor), m.weight, c, lanes, out))
       return;
+  } else if (m.next >= 0 && nearestBlendedQuads(tex, s, &m, c, 1, lanes, out)) {
+    return;
   }
   filterQuadRgba8(lower, s, tex.channels(), c, lanes, m.linear, out);
   if (m.next < 0) return;
@@ -713,7 +746,8 @@ void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], fl
 // (filter::nearestQuadBatch), and likewise three or four quads with GL_LINEAR on one and the
 // same level (filter::bilinearQuadBatch), two with GL_LINEAR on a level each in
 // filter::bilinearQuadPair (eight lanes: the batch of sixteen with eight idle was slower than
-// two quad kernels; not for R8, as in sampleQuadPair2D); otherwise each quad as
+// two quad kernels; not for R8, as in sampleQuadPair2D), two quads that blend two levels with
+// GL_NEAREST in one batch of four (nearestBlendedQuads); otherwise each quad as
 // sampleChosenQuadRgba8.
 template <int Count>
 [[gnu::noinline]] void sampleQuadsIsotropic(const Texture& tex, const SamplerState& s, const vec2* c, float bias,
@@ -740,8 +774,16 @@ template <int Count>
     return;
   if (single && m[0].linear && Count == 2 && tex.channels() > 1 && filter::bilinearQuadPair(levels, wrap, c, lanes, out))
     return;
-  for (int q = 0; q < Count; ++q)
+  for (int q = 0; q < Count; ++q) {
+    // two quads that both blend two levels with GL_NEAREST in one batch
+    auto nearestBlended = [&](int r) { return r < Count && m[r].next >= 0 && !m[r].linear; };
+    if (nearestBlended(q) && nearestBlended(q + 1) &&
+        nearestBlendedQuads(tex, s, m + q, c + 4 * q, 2, (lanes >> (4 * q)) & 0xffu, out + 4 * q)) {
+      ++q;
+      continue;
+    }
     sampleChosenQuadRgba8(tex, s, m[q], c + 4 * q, (lanes >> (4 * q)) & 0xfu, out + 4 * q);
+  }
 }
 
 // Count quads (3 or 4; two are sampleQuadPair2D's) on one texture and sampler, quad q's lanes
