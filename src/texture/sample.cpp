@@ -8,6 +8,13 @@
 #include <string>
 #include <type_traits>
 
+#if defined(__x86_64__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"  // GCC 12's AVX-512 headers (_mm512_undefined_*)
+#include <immintrin.h>
+#pragma GCC diagnostic pop
+#endif
+
 #include "filter_rgba8.hpp"
 #include "texel/error.hpp"
 #include "texel/pipeline/quad_lanes.hpp"
@@ -1012,6 +1019,107 @@ CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const Vec3x4& r, bool withLa
   return f;
 }
 
+#if defined(__x86_64__)
+#define TEXEL_AVX2 __attribute__((target("avx2")))
+// cubePairFacesAvx2's lane operations, as Lanes4's (quad_lanes.hpp) on eight lanes.
+[[gnu::always_inline]] TEXEL_AVX2 inline __m256 select8(__m256 m, __m256 a, __m256 b) {
+  return _mm256_or_ps(_mm256_and_ps(m, a), _mm256_andnot_ps(m, b));
+}
+[[gnu::always_inline]] TEXEL_AVX2 inline __m256 abs8(__m256 v) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), v); }
+[[gnu::always_inline]] TEXEL_AVX2 inline __m256 ge8(__m256 a, __m256 b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
+[[gnu::always_inline]] TEXEL_AVX2 inline __m256 sign8(__m256 m) {
+  return select8(m, _mm256_set1_ps(1.0f), _mm256_set1_ps(-1.0f));  // +1 where m holds
+}
+[[gnu::always_inline]] TEXEL_AVX2 inline void storeHalves(__m256 v, float* low, float* high) {
+  _mm_storeu_ps(low, _mm256_castps256_ps128(v));
+  _mm_storeu_ps(high, _mm256_extractf128_ps(v, 1));
+}
+// Lane L of each quad (128-bit half) in its four lanes.
+template <int L>
+[[gnu::always_inline]] TEXEL_AVX2 inline __m256 quadLane8(__m256 v) {
+  return _mm256_permute_ps(v, _MM_SHUFFLE(L, L, L, L));
+}
+// Table 8.19 on eight lanes: the major axis and the signs of ma, sc, tc (cubeQuadFaces').
+struct CubeAxes8 {
+  __m256 zMajor, yMajor, zyMajor, maSign, scSign, tcSign;
+  TEXEL_AVX2 CubeAxes8(__m256 rx, __m256 ry, __m256 rz) {
+    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f), minusOne = _mm256_set1_ps(-1.0f);
+    const __m256 ax = abs8(rx), ay = abs8(ry), az = abs8(rz);
+    zMajor = _mm256_and_ps(ge8(az, ax), ge8(az, ay));
+    yMajor = _mm256_andnot_ps(zMajor, ge8(ay, ax));  // y unless z
+    zyMajor = _mm256_or_ps(zMajor, yMajor);
+    const __m256 xPos = ge8(rx, zero), yPos = ge8(ry, zero), zPos = ge8(rz, zero);
+    maSign = select8(zMajor, sign8(zPos), select8(yMajor, sign8(yPos), sign8(xPos)));
+    scSign = select8(zMajor, sign8(zPos), select8(yMajor, one, _mm256_xor_ps(sign8(xPos), _mm256_set1_ps(-0.0f))));
+    tcSign = select8(zMajor, minusOne, select8(yMajor, sign8(yPos), minusOne));
+  }
+  // ma is z, y or x; sc is x for y and z majors, z for x major; tc is y, except z for y major.
+  [[gnu::always_inline]] TEXEL_AVX2 __m256 ma(__m256 x, __m256 y, __m256 z) const {
+    return select8(zMajor, z, select8(yMajor, y, x));
+  }
+  [[gnu::always_inline]] TEXEL_AVX2 __m256 sc(__m256 x, __m256 z) const { return select8(zyMajor, x, z); }
+  [[gnu::always_inline]] TEXEL_AVX2 __m256 tc(__m256 y, __m256 z) const { return select8(yMajor, z, y); }
+};
+
+// cubeQuadFaces of two quads at once, quad q in the 128-bit half q of each 256-bit register:
+// operation for operation the same (AVX2 has no multiply-add, so the same bits), half the
+// instructions. f[q] is what cubeQuadFaces(tex, r[q], withLambda) gives.
+TEXEL_AVX2 void cubePairFacesAvx2(const TextureCube& tex, const Vec3x4 r[2], bool withLambda, CubeQuadFaces f[2]) {
+  const __m256 rx = _mm256_set_m128(r[1].x.v, r[0].x.v), ry = _mm256_set_m128(r[1].y.v, r[0].y.v),
+               rz = _mm256_set_m128(r[1].z.v, r[0].z.v);
+  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f), half = _mm256_set1_ps(0.5f);
+  const CubeAxes8 axes(rx, ry, rz);
+  const __m256 ma = abs8(axes.ma(rx, ry, rz));
+  const __m256 sc = _mm256_mul_ps(axes.scSign, axes.sc(rx, rz)), tc = _mm256_mul_ps(axes.tcSign, axes.tc(ry, rz));
+  const __m256 positive = _mm256_cmp_ps(ma, zero, _CMP_GT_OQ);
+  const __m256 inv = select8(positive, _mm256_div_ps(one, ma), zero);
+  storeHalves(_mm256_mul_ps(half, _mm256_add_ps(_mm256_mul_ps(sc, inv), one)), f[0].s, f[1].s);
+  storeHalves(_mm256_mul_ps(half, _mm256_add_ps(_mm256_mul_ps(tc, inv), one)), f[0].t, f[1].t);
+  const unsigned bits = unsigned(_mm256_movemask_ps(positive));
+  f[0].positive = bits & 0xfu;
+  f[1].positive = bits >> 4;
+  // The face (+X -X +Y -Y +Z -Z): 4 or 5 for z major, 2 or 3 for y, else 0 or 1.
+  const __m256 xPos = ge8(rx, zero), yPos = ge8(ry, zero), zPos = ge8(rz, zero);
+  const __m256 zFace = select8(axes.zMajor, select8(zPos, _mm256_set1_ps(4.0f), _mm256_set1_ps(5.0f)), zero);
+  const __m256 yFace = select8(axes.yMajor, select8(yPos, _mm256_set1_ps(2.0f), _mm256_set1_ps(3.0f)), zero);
+  const __m256 xFace = select8(axes.zyMajor, zero, select8(xPos, zero, one));
+  const __m256i faces = _mm256_cvttps_epi32(_mm256_add_ps(_mm256_add_ps(zFace, yFace), xFace));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(f[0].face), _mm256_castsi256_si128(faces));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(f[1].face), _mm256_extracti128_si256(faces, 1));
+  if (!withLambda) {
+    storeHalves(zero, f[0].rho2, f[1].rho2);
+    return;
+  }
+  // cubeLambda's rho^2 from each quad's derivatives dPdx = r1 - r0, dPdy = r0 - r2
+  const __m256 denominator = _mm256_mul_ps(_mm256_mul_ps(_mm256_set1_ps(2.0f), ma), ma);
+  const __m256 n = _mm256_set1_ps(float(tex.size(tex.baseLevel())));
+  __m256 length[2];
+  for (int k = 0; k < 2; ++k) {
+    auto d = [k](__m256 v) TEXEL_AVX2 {
+      return k == 0 ? _mm256_sub_ps(quadLane8<1>(v), quadLane8<0>(v)) : _mm256_sub_ps(quadLane8<0>(v), quadLane8<2>(v));
+    };
+    const __m256 x = d(rx), y = d(ry), z = d(rz);
+    const __m256 dma = _mm256_mul_ps(axes.maSign, axes.ma(x, y, z)), dsc = _mm256_mul_ps(axes.scSign, axes.sc(x, z)),
+                 dtc = _mm256_mul_ps(axes.tcSign, axes.tc(y, z));
+    const __m256 u = _mm256_mul_ps(_mm256_div_ps(_mm256_sub_ps(_mm256_mul_ps(dsc, ma), _mm256_mul_ps(sc, dma)), denominator), n);
+    const __m256 v = _mm256_mul_ps(_mm256_div_ps(_mm256_sub_ps(_mm256_mul_ps(dtc, ma), _mm256_mul_ps(tc, dma)), denominator), n);
+    length[k] = _mm256_add_ps(_mm256_mul_ps(u, u), _mm256_mul_ps(v, v));
+  }
+  // maxOf(dx's, dy's): select(a < b, b, a)
+  storeHalves(select8(_mm256_cmp_ps(length[0], length[1], _CMP_LT_OQ), length[1], length[0]), f[0].rho2, f[1].rho2);
+}
+#undef TEXEL_AVX2
+#endif
+
+// cubeQuadFaces of two quads (f[q] of r[q]), side by side where the CPU has AVX2.
+void cubePairFaces(const TextureCube& tex, const Vec3x4 r[2], bool withLambda, CubeQuadFaces f[2]) {
+#if defined(__x86_64__)
+  if (simd::active() != simd::Level::Scalar) return cubePairFacesAvx2(tex, r, withLambda, f);
+#endif
+  f[0] = cubeQuadFaces(tex, r[0], withLambda);
+  f[1] = cubeQuadFaces(tex, r[1], withLambda);
+}
+
 // The level choice of the common case four lanes at once: GL_LINEAR_MIPMAP_LINEAR with
 // log2Rho's fastlog2, every running lane's rho^2 normal and positive, and every lane's lambda
 // (with the biases, clamped) strictly between 0 and the last level with one whole part and a
@@ -1275,8 +1383,8 @@ void sampleQuadPairCube(const TextureCube& tex, const SamplerState& s, const Vec
     sampleQuadCube(tex, s, r[1], bias, (lanes >> 4) & 0xfu, out + 4);
     return;
   }
-  const bool withLambda = !lambdaFree(s);
-  const CubeQuadFaces faces[2] = {cubeQuadFaces(tex, r[0], withLambda), cubeQuadFaces(tex, r[1], withLambda)};
+  CubeQuadFaces faces[2];
+  cubePairFaces(tex, r, !lambdaFree(s), faces);
   const unsigned quadLanes[2] = {lanes & 0xfu, (lanes >> 4) & 0xfu};
   int level[2];
   float weight[8];
