@@ -335,6 +335,30 @@ void BM_SampleCubePair(benchmark::State& state) {
 }
 BENCHMARK(BM_SampleCubePair)->Arg(0)->Arg(1);
 
+// BM_SampleCubePair's pairs by filter (min and mag): GL_NEAREST, GL_LINEAR, the mipmap-nearest
+// filters, GL_NEAREST_MIPMAP_LINEAR and GL_LINEAR_MIPMAP_LINEAR.
+void BM_SampleCubeFilter(benchmark::State& state) {
+  const struct {
+    MinFilter min;
+    MagFilter mag;
+    const char* name;
+  } filters[] = {{MinFilter::Nearest, MagFilter::Nearest, "nearest"},
+                 {MinFilter::Linear, MagFilter::Linear, "linear"},
+                 {MinFilter::NearestMipmapNearest, MagFilter::Nearest, "nearest-mipmap-nearest"},
+                 {MinFilter::LinearMipmapNearest, MagFilter::Linear, "linear-mipmap-nearest"},
+                 {MinFilter::NearestMipmapLinear, MagFilter::Linear, "nearest-mipmap-linear"},
+                 {MinFilter::LinearMipmapLinear, MagFilter::Linear, "linear-mipmap-linear"}};
+  const auto& f = filters[state.range(0)];
+  const TextureCube cube = benchCube();
+  SamplerState s;
+  s.cubeMapSeamless = true;
+  s.minFilter = f.min;
+  s.magFilter = f.mag;
+  lookUpQuads(state, cube, s, vec3(0.006f, 0, 0), vec3(0, 0.006f, 0), sweep, true);
+  state.SetLabel(std::string(f.name) + " " + simd::name(simd::active()));
+}
+BENCHMARK(BM_SampleCubeFilter)->DenseRange(0, 5);
+
 }  // namespace
 }  // namespace texel
 

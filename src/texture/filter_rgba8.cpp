@@ -724,6 +724,69 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadPairCubeAv
 
 #undef TEXEL_BILINEAR_QUAD_PAIR_CUBE
 #undef TEXEL_FILTER_AND_STORE_PAIR
+// The body of nearestQuadPairCube for both AVX targets: lanes 0-3 quad 0's on levels[0], 4-7
+// quad 1's on levels[1]; each lane's texel (floor(s n), floor(t n)) of its face, as sample.cpp's
+// filterCubeLevel takes it inside the face, decoded as decodeRgba8 decodes it.
+#define TEXEL_NEAREST_QUAD_PAIR_CUBE                                                                          \
+  const __m256 s8 = _mm256_set_m128(_mm_loadu_ps(quads[1].s), _mm_loadu_ps(quads[0].s));                      \
+  const __m256 t8 = _mm256_set_m128(_mm_loadu_ps(quads[1].t), _mm_loadu_ps(quads[0].t));                      \
+  const int n0 = levels[0].size, n1 = levels[1].size;                                                         \
+  const __m256 n = _mm256_setr_ps(float(n0), float(n0), float(n0), float(n0), float(n1), float(n1), float(n1), \
+                                  float(n1));                                                                 \
+  const __m256 u = _mm256_mul_ps(s8, n), v = _mm256_mul_ps(t8, n);                                            \
+  /* floorToInt's range, |u| < 2^30 (false for NaN), on every lane that runs */                               \
+  const __m256 absMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));                                  \
+  const __m256 range = _mm256_set1_ps(1073741824.0f);                                                         \
+  const int inRange = _mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(_mm256_and_ps(u, absMask), range, _CMP_LT_OQ), \
+                                                       _mm256_cmp_ps(_mm256_and_ps(v, absMask), range, _CMP_LT_OQ))); \
+  if ((unsigned(inRange) & pairLanes) != pairLanes) return false;                                             \
+  const __m256i tu = _mm256_cvttps_epi32(u), tv = _mm256_cvttps_epi32(v);                                     \
+  const __m256i i = _mm256_add_epi32(tu, _mm256_castps_si256(_mm256_cmp_ps(u, _mm256_cvtepi32_ps(tu), _CMP_LT_OQ))); \
+  const __m256i j = _mm256_add_epi32(tv, _mm256_castps_si256(_mm256_cmp_ps(v, _mm256_cvtepi32_ps(tv), _CMP_LT_OQ))); \
+  /* inside the face: 0 <= i, j < n (else the seam rule, lane by lane) */                                     \
+  const __m256i ni = _mm256_setr_epi32(n0, n0, n0, n0, n1, n1, n1, n1);                                       \
+  const __m256i last = _mm256_sub_epi32(ni, _mm256_set1_epi32(1)), origin = _mm256_setzero_si256();           \
+  const __m256i outside = _mm256_or_si256(_mm256_or_si256(_mm256_cmpgt_epi32(origin, i), _mm256_cmpgt_epi32(origin, j)), \
+                                          _mm256_or_si256(_mm256_cmpgt_epi32(i, last), _mm256_cmpgt_epi32(j, last))); \
+  if (unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(outside))) & pairLanes) return false;                   \
+  const __m256i face8 = _mm256_set_m128i(_mm_loadu_si128(reinterpret_cast<const __m128i*>(quads[1].face)),    \
+                                         _mm_loadu_si128(reinterpret_cast<const __m128i*>(quads[0].face)));   \
+  alignas(32) uint32_t index[8];                                                                              \
+  _mm256_store_si256(reinterpret_cast<__m256i*>(index),                                                       \
+                     _mm256_add_epi32(_mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(face8, ni), j), ni), i)); \
+  /* each running lane's texel, loaded on its own (lanes that do not run: 0); two lanes' bytes */             \
+  /* at a time widened to floats, in decodeRgba8's c * (1 / 255) */                                           \
+  const __m256 unorm = _mm256_set1_ps(1.0f / 255.0f);                                                         \
+  for (int k = 0; k < 8; k += 2) {                                                                            \
+    const unsigned two = (pairLanes >> k) & 3u;                                                               \
+    if (!two) continue;                                                                                       \
+    const uint32_t* level = k < 4 ? levels[0].texels : levels[1].texels;                                      \
+    const __m128i texels = _mm_setr_epi32(int(two & 1u ? level[index[k]] : 0u),                               \
+                                          int(two & 2u ? level[index[k + 1]] : 0u), 0, 0);                    \
+    const __m256 rgba = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(texels)), unorm);               \
+    if (two == 3u) {                                                                                          \
+      _mm256_storeu_ps(&pairOut[k].x, rgba);                                                                  \
+    } else {                                                                                                  \
+      const int lane = two == 1u ? k : k + 1;                                                                 \
+      _mm_storeu_ps(&pairOut[lane].x, two == 1u ? _mm256_castps256_ps128(rgba) : _mm256_extractf128_ps(rgba, 1)); \
+    }                                                                                                         \
+  }                                                                                                           \
+  return true;
+
+__attribute__((target("avx2"))) bool nearestQuadPairCubeAvx2(const CubeLevelRgba8 levels[2],
+                                                             const CubeQuadLanes quads[2], unsigned pairLanes,
+                                                             vec4* pairOut) {
+  TEXEL_NEAREST_QUAD_PAIR_CUBE
+}
+
+__attribute__((target("avx512f,avx512bw,avx512vl"))) bool nearestQuadPairCubeAvx512(const CubeLevelRgba8 levels[2],
+                                                                                     const CubeQuadLanes quads[2],
+                                                                                     unsigned pairLanes, vec4* pairOut) {
+  TEXEL_NEAREST_QUAD_PAIR_CUBE
+}
+
+#undef TEXEL_NEAREST_QUAD_PAIR_CUBE
+
 #undef TEXEL_TRILINEAR_QUAD_CUBE
 #undef TEXEL_TRILINEAR_FILTER_AND_BLEND
 #undef TEXEL_TRILINEAR_Q15_TEXELS
@@ -754,6 +817,8 @@ bool trilinearQuadCubeAvx512(CubeLevelRgba8, CubeLevelRgba8, const int*, const f
 }
 
 bool bilinearQuadPairCubeAvx2(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) { return false; }
+bool nearestQuadPairCubeAvx2(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) { return false; }
+bool nearestQuadPairCubeAvx512(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) { return false; }
 bool bilinearQuadPairAvx2(const LevelRgba8*, const QuadWrap&, const vec2*, unsigned, vec4*) { return false; }
 bool bilinearQuadPairAvx512(const LevelRgba8*, const QuadWrap&, const vec2*, unsigned, vec4*) { return false; }
 bool bilinearQuadPairCubeAvx512(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) { return false; }

@@ -317,11 +317,38 @@ inline bool bilinearQuadPairCube(const CubeLevelRgba8 levels[2], const CubeQuadL
 #endif
   return false;  // filterCubeLevel in sample.cpp is the reference
 }
+// GL_NEAREST (eq. 8.9) on one level of a cube map for two quads' lanes whose texels lie
+// inside their faces, as bilinearQuadPairCube: out[4q + k] is exactly sample.cpp's
+// filterCubeLevel (its texel (floor(s n), floor(t n)), decodeRgba8'd) for lane k of quad q.
+// Returns false (nothing written) where a running lane's texel is outside its face (the seam
+// rule) or its coordinate out of floorToInt's plain range, or without AVX2.
+bool nearestQuadPairCubeAvx2(const CubeLevelRgba8 levels[2], const CubeQuadLanes quads[2], unsigned lanes,
+                             vec4* out);
+bool nearestQuadPairCubeAvx512(const CubeLevelRgba8 levels[2], const CubeQuadLanes quads[2], unsigned lanes,
+                               vec4* out);
+
+inline bool nearestQuadPairCube(const CubeLevelRgba8 levels[2], const CubeQuadLanes quads[2], unsigned lanes,
+                                vec4* out) {
+#if defined(__x86_64__)
+  switch (simd::active()) {
+    case simd::Level::AVX512: return nearestQuadPairCubeAvx512(levels, quads, lanes, out);
+    case simd::Level::AVX2: return nearestQuadPairCubeAvx2(levels, quads, lanes, out);
+    case simd::Level::Scalar: break;
+  }
+#endif
+  return false;  // filterCubeLevel in sample.cpp is the reference
+}
+
 // The same for one quad (lanes 0-3).
 inline bool bilinearQuadCube(CubeLevelRgba8 level, const CubeQuadLanes& quad, unsigned lanes, vec4 out[4]) {
   const CubeLevelRgba8 levels[2] = {level, level};
   const CubeQuadLanes quads[2] = {quad, quad};
   return bilinearQuadPairCube(levels, quads, lanes & 0xfu, out);
+}
+inline bool nearestQuadCube(CubeLevelRgba8 level, const CubeQuadLanes& quad, unsigned lanes, vec4 out[4]) {
+  const CubeLevelRgba8 levels[2] = {level, level};
+  const CubeQuadLanes quads[2] = {quad, quad};
+  return nearestQuadPairCube(levels, quads, lanes & 0xfu, out);
 }
 
 

@@ -779,7 +779,8 @@ template <int Count>
   if (single && m[0].linear && Count > 2 && sameLevel &&
       filter::bilinearQuadBatch(levels[0], wrap, c, Count, lanes, out))
     return;
-  if (single && m[0].linear && Count == 2 && tex.channels() > 1 && filter::bilinearQuadPair(levels, wrap, c, lanes, out))
+  if (single && m[0].linear && Count == 2 && tex.channels() > 1 &&
+      filter::bilinearQuadPair(levels, wrap, c, lanes, out))
     return;
   for (int q = 0; q < Count; ++q) {
     // two quads that both blend two levels with GL_NEAREST in one batch
@@ -864,9 +865,10 @@ void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8]
                                           {l[3]->texels.data(), l[3]->width, l[3]->height}};
     const float weight[2] = {m[0].weight, m[1].weight};
     if (filter::trilinearQuadPair(levels, wrap, weight, c, lanes, out)) return;
-  } else if (!m[0].blended && !m[1].blended && tex.channels() > 1) {  // each quad on one level: magnified, or past the last
+  } else if (!m[0].blended && !m[1].blended && tex.channels() > 1) {  // a level each: magnified, or past the last
     const TextureLevel &l0 = tex.levelInUse(m[0].level), &l1 = tex.levelInUse(m[1].level);
-    const filter::LevelRgba8 levels[2] = {{l0.texels.data(), l0.width, l0.height}, {l1.texels.data(), l1.width, l1.height}};
+    const filter::LevelRgba8 levels[2] = {{l0.texels.data(), l0.width, l0.height},
+                                          {l1.texels.data(), l1.width, l1.height}};
     if (filter::bilinearQuadPair(levels, wrap, c, lanes, out)) return;
   }
   for (int q = 0; q < 2; ++q) {
@@ -1101,8 +1103,9 @@ TEXEL_AVX2 void cubePairFacesAvx2(const TextureCube& tex, const Vec3x4 r[2], boo
     const __m256 x = d(rx), y = d(ry), z = d(rz);
     const __m256 dma = _mm256_mul_ps(axes.maSign, axes.ma(x, y, z)), dsc = _mm256_mul_ps(axes.scSign, axes.sc(x, z)),
                  dtc = _mm256_mul_ps(axes.tcSign, axes.tc(y, z));
-    const __m256 u = _mm256_mul_ps(_mm256_div_ps(_mm256_sub_ps(_mm256_mul_ps(dsc, ma), _mm256_mul_ps(sc, dma)), denominator), n);
-    const __m256 v = _mm256_mul_ps(_mm256_div_ps(_mm256_sub_ps(_mm256_mul_ps(dtc, ma), _mm256_mul_ps(tc, dma)), denominator), n);
+    const __m256 du = _mm256_sub_ps(_mm256_mul_ps(dsc, ma), _mm256_mul_ps(sc, dma));
+    const __m256 dv = _mm256_sub_ps(_mm256_mul_ps(dtc, ma), _mm256_mul_ps(tc, dma));
+    const __m256 u = _mm256_mul_ps(_mm256_div_ps(du, denominator), n), v = _mm256_mul_ps(_mm256_div_ps(dv, denominator), n);
     length[k] = _mm256_add_ps(_mm256_mul_ps(u, u), _mm256_mul_ps(v, v));
   }
   // maxOf(dx's, dy's): select(a < b, b, a)
@@ -1193,7 +1196,8 @@ bool sameSingleLevel(const TextureCube& tex, const SamplerState& s, const CubeQu
   __m128 lambda;
   if ((s.minFilter == MinFilter::NearestMipmapNearest || s.minFilter == MinFilter::LinearMipmapNearest) &&
       cubeLambdas(s, f, bias, lanes, lambda)) {
-    const __m128 minified = _mm_and_ps(_mm_cmpgt_ps(lambda, _mm_setzero_ps()), _mm_cmplt_ps(lambda, _mm_set1_ps(8388608.0f)));
+    const __m128 minified =
+        _mm_and_ps(_mm_cmpgt_ps(lambda, _mm_setzero_ps()), _mm_cmplt_ps(lambda, _mm_set1_ps(8388608.0f)));
     if ((unsigned(_mm_movemask_ps(minified)) & lanes) == lanes) {
       const __m128 up = _mm_add_ps(lambda, _mm_set1_ps(0.5f));  // in (1/2, 2^23]: truncation is exact
       const __m128 whole = _mm_cvtepi32_ps(_mm_cvttps_epi32(up));
@@ -1241,13 +1245,16 @@ bool nearestQuadCube(const TextureLevel& l, const CubeQuadFaces& f, unsigned lan
 }
 
 // A quad's running lanes on one level, m (sameSingleLevel), by the kernels: GL_LINEAR's
-// footprints inside their faces in filter::bilinearQuadCube, GL_NEAREST's texels by
-// nearestQuadCube. Returns false (nothing written) where they cannot take a lane.
+// footprints inside their faces in filter::bilinearQuadCube, GL_NEAREST's texels in
+// filter::nearestQuadCube (else, as on the scalar level, by nearestQuadCube). Returns false
+// (nothing written) where they cannot take a lane.
 bool sampleQuadCubeLevel(const TextureCube& tex, const MipChoice& m, const CubeQuadFaces& f, unsigned lanes,
                          vec4 out[4]) {
   const TextureLevel& l = tex.levelInUse(m.level);
-  if (!m.linear) return nearestQuadCube(l, f, lanes, out);
-  return filter::bilinearQuadCube({l.texels.data(), l.width}, {f.face, f.s, f.t, nullptr}, lanes, out);
+  const filter::CubeQuadLanes quad{f.face, f.s, f.t, nullptr};
+  if (!m.linear)
+    return filter::nearestQuadCube({l.texels.data(), l.width}, quad, lanes, out) || nearestQuadCube(l, f, lanes, out);
+  return filter::bilinearQuadCube({l.texels.data(), l.width}, quad, lanes, out);
 }
 
 // sampleQuadCube's lanes one at a time: each lane's own level choice, the footprints inside
@@ -1343,7 +1350,8 @@ void sampleQuadCubeFaces(const TextureCube& tex, const SamplerState& s, const Cu
     if (filter::trilinearQuadCube({lower.texels.data(), lower.width}, {upper.texels.data(), upper.width},
                                   faces.face, faces.s, faces.t, weight, lanes, out))
       return;
-  } else if (MipChoice m; sameSingleLevel(tex, s, faces, bias, lanes, m) && sampleQuadCubeLevel(tex, m, faces, lanes, out)) {
+  } else if (MipChoice m;
+             sameSingleLevel(tex, s, faces, bias, lanes, m) && sampleQuadCubeLevel(tex, m, faces, lanes, out)) {
     return;
   }
   sampleQuadCubeLaneByLane(tex, s, faces, bias, lanes, out);
@@ -1374,7 +1382,8 @@ void sampleQuadCube(const TextureCube& tex, const SamplerState& s, const Vec3x4&
 
 // Two quads (lanes 0-3 and 4-7): where both are the common case, each quad's lanes blending
 // one pair of levels, all sixteen footprints in one kernel (filter::trilinearQuadPairCube);
-// where each reads one level with GL_LINEAR, both quads' eight in filter::bilinearQuadPairCube;
+// where each reads one level with GL_LINEAR or GL_NEAREST, both quads' eight in
+// filter::bilinearQuadPairCube or filter::nearestQuadPairCube;
 // otherwise each quad as sampleQuadCube.
 void sampleQuadPairCube(const TextureCube& tex, const SamplerState& s, const Vec3x4 r[2], float bias,
                         unsigned lanes, vec4 out[8]) {
@@ -1403,17 +1412,20 @@ void sampleQuadPairCube(const TextureCube& tex, const SamplerState& s, const Vec
       if (quadLanes[q]) sampleQuadCubeFaces(tex, s, faces[q], bias, quadLanes[q], out + 4 * q);
     return;
   }
-  // Each quad on one level alone (sameSingleLevel): both quads' GL_LINEAR footprints in one
-  // kernel, else each quad's by sampleQuadCubeLevel; any other quad as sampleQuadCubeFaces.
+  // Each quad on one level alone (sameSingleLevel): both quads' GL_LINEAR footprints, or both
+  // quads' GL_NEAREST texels, in one kernel, else each quad's by sampleQuadCubeLevel; any
+  // other quad as sampleQuadCubeFaces.
   MipChoice m[2];
   const bool single[2] = {sameSingleLevel(tex, s, faces[0], bias, quadLanes[0], m[0]),
                           sameSingleLevel(tex, s, faces[1], bias, quadLanes[1], m[1])};
-  if (single[0] && single[1] && m[0].linear && m[1].linear) {
+  if (single[0] && single[1] && m[0].linear == m[1].linear) {
     const TextureLevel &l0 = tex.levelInUse(m[0].level), &l1 = tex.levelInUse(m[1].level);
     const filter::CubeLevelRgba8 levels[2] = {{l0.texels.data(), l0.width}, {l1.texels.data(), l1.width}};
     const filter::CubeQuadLanes quads[2] = {{faces[0].face, faces[0].s, faces[0].t, nullptr},
                                             {faces[1].face, faces[1].s, faces[1].t, nullptr}};
-    if (filter::bilinearQuadPairCube(levels, quads, lanes, out)) return;
+    if (m[0].linear ? filter::bilinearQuadPairCube(levels, quads, lanes, out)
+                    : filter::nearestQuadPairCube(levels, quads, lanes, out))
+      return;
   }
   for (int q = 0; q < 2; ++q) {
     if (!quadLanes[q]) continue;

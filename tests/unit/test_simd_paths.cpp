@@ -88,7 +88,7 @@ TEST(SimdPaths, QuadLookupsEqualEachLanesTextureGrad) {
                           MinFilter::LinearMipmapNearest, MinFilter::NearestMipmapLinear, MinFilter::LinearMipmapLinear,
                           MinFilter::EWA}) {
       for (bool mixed : {false, true})  // and GL_REPEAT with GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER with GL_REPEAT
-        for (MagFilter mag : {MagFilter::Nearest, MagFilter::Linear}) {  // the same filter on both sides of lambda 0, or not
+        for (MagFilter mag : {MagFilter::Nearest, MagFilter::Linear}) {  // one filter on both sides of lambda 0, or not
           if (mixed && wrap != Wrap::Repeat && wrap != Wrap::ClampToBorder) continue;
           SamplerState s;
           s.wrapS = wrap;
