@@ -1123,11 +1123,6 @@ void cubePairFaces(const TextureCube& tex, const Vec3x4 r[2], bool withLambda, C
   f[1] = cubeQuadFaces(tex, r[1], withLambda);
 }
 
-// The level choice of the common case four lanes at once: GL_LINEAR_MIPMAP_LINEAR with
-// log2Rho's fastlog2, every running lane's rho^2 normal and positive, and every lane's lambda
-// (with the biases, clamped) strictly between 0 and the last level with one whole part and a
-// fraction: then each lane blends levels `level` and `level + 1` by weight[k], what chooseMip
-// gives it, by the same operations. Returns false, having written nothing, otherwise.
 #if defined(__SSE2__)
 // The lanes' lambda (with the biases, clamped) four at once, as chooseMip receives it from
 // faces.lambda: log2Rho's fastlog2, every running lane's rho^2 normal and positive and its
@@ -1154,11 +1149,19 @@ bool cubeLambdas(const SamplerState& s, const CubeQuadFaces& f, float bias, unsi
 }
 #endif
 
-bool sameTrilinearLevels(const TextureCube& tex, const SamplerState& s, const CubeQuadFaces& f, float bias,
+// The level choice of the common case four lanes at once: GL_LINEAR_MIPMAP_LINEAR (or
+// GL_NEAREST_MIPMAP_LINEAR) with log2Rho's fastlog2, every running lane's rho^2 normal and
+// positive, and every lane's lambda (with the biases, clamped) strictly between 0 and the last
+// level with one whole part and a fraction: then each lane blends levels `level` and
+// `level + 1` by weight[k], what chooseMip gives it, by the same operations. Returns false,
+// having written nothing, otherwise.
+bool sameBlendedLevels(const TextureCube& tex, const SamplerState& s, const CubeQuadFaces& f, float bias,
                          unsigned lanes, int& level, float weight[4]) {
 #if defined(__SSE2__)
   __m128 lambda;
-  if (s.minFilter != MinFilter::LinearMipmapLinear || !cubeLambdas(s, f, bias, lanes, lambda)) return false;
+  if ((s.minFilter != MinFilter::LinearMipmapLinear && s.minFilter != MinFilter::NearestMipmapLinear) ||
+      !cubeLambdas(s, f, bias, lanes, lambda))
+    return false;
   const float top = float(tex.lastLevel() - tex.baseLevel());
   const __m128i whole = _mm_cvttps_epi32(lambda);
   const __m128 frac = _mm_sub_ps(lambda, _mm_cvtepi32_ps(whole));
@@ -1257,6 +1260,20 @@ bool sampleQuadCubeLevel(const TextureCube& tex, const MipChoice& m, const CubeQ
   return filter::bilinearQuadCube({l.texels.data(), l.width}, quad, lanes, out);
 }
 
+// GL_NEAREST_MIPMAP_LINEAR for a quad's lanes that all blend levels[0] and levels[1]
+// (sameBlendedLevels' weights): each lane's texel on both in one filter::nearestQuadPairCube,
+// then sampleQuadCubeLaneByLane's blend. Returns false (nothing written) where the kernel
+// does not take a lane.
+bool nearestBlendedCube(const filter::CubeLevelRgba8 levels[2], const CubeQuadFaces& f, const float weight[4],
+                        unsigned lanes, vec4 out[4]) {
+  const filter::CubeQuadLanes quad{f.face, f.s, f.t, nullptr}, quads[2] = {quad, quad};
+  vec4 texels[8];
+  if (!filter::nearestQuadPairCube(levels, quads, lanes | lanes << 4, texels)) return false;
+  for (int k = 0; k < 4; ++k)
+    if (lanes & (1u << k)) out[k] = (1.0f - weight[k]) * texels[k] + weight[k] * texels[4 + k];
+  return true;
+}
+
 // sampleQuadCube's lanes one at a time: each lane's own level choice, the footprints inside
 // their faces still filtered four at a time.
 [[gnu::noinline]] void sampleQuadCubeLaneByLane(const TextureCube& tex, const SamplerState& s, const CubeQuadFaces& faces,
@@ -1345,10 +1362,12 @@ void sampleQuadCubeFaces(const TextureCube& tex, const SamplerState& s, const Cu
                          unsigned lanes, vec4 out[4]) {
   int level = 0;
   float weight[4];
-  if (sameTrilinearLevels(tex, s, faces, bias, lanes, level, weight)) {
+  if (sameBlendedLevels(tex, s, faces, bias, lanes, level, weight)) {
     const TextureLevel &lower = tex.levelInUse(level), &upper = tex.levelInUse(level + 1);
-    if (filter::trilinearQuadCube({lower.texels.data(), lower.width}, {upper.texels.data(), upper.width},
-                                  faces.face, faces.s, faces.t, weight, lanes, out))
+    const filter::CubeLevelRgba8 levels[2] = {{lower.texels.data(), lower.width}, {upper.texels.data(), upper.width}};
+    if (s.minFilter == MinFilter::LinearMipmapLinear
+            ? filter::trilinearQuadCube(levels[0], levels[1], faces.face, faces.s, faces.t, weight, lanes, out)
+            : nearestBlendedCube(levels, faces, weight, lanes, out))
       return;
   } else if (MipChoice m;
              sameSingleLevel(tex, s, faces, bias, lanes, m) && sampleQuadCubeLevel(tex, m, faces, lanes, out)) {
@@ -1397,8 +1416,9 @@ void sampleQuadPairCube(const TextureCube& tex, const SamplerState& s, const Vec
   const unsigned quadLanes[2] = {lanes & 0xfu, (lanes >> 4) & 0xfu};
   int level[2];
   float weight[8];
-  if (sameTrilinearLevels(tex, s, faces[0], bias, quadLanes[0], level[0], weight) &&
-      sameTrilinearLevels(tex, s, faces[1], bias, quadLanes[1], level[1], weight + 4)) {
+  if (s.minFilter == MinFilter::LinearMipmapLinear &&
+      sameBlendedLevels(tex, s, faces[0], bias, quadLanes[0], level[0], weight) &&
+      sameBlendedLevels(tex, s, faces[1], bias, quadLanes[1], level[1], weight + 4)) {
     const TextureLevel* l[4] = {&tex.levelInUse(level[0]), &tex.levelInUse(level[0] + 1), &tex.levelInUse(level[1]),
                                 &tex.levelInUse(level[1] + 1)};
     const filter::CubeLevelRgba8 levels[4] = {{l[0]->texels.data(), l[0]->width},
