@@ -748,13 +748,12 @@ void sampleQuad2D(const Texture& tex, const SamplerState& s, const vec2 c[4], fl
 
 // Count quads (2 to 4) in the isotropic case (commonIsotropic), each exactly as
 // sampleQuad2DGeneral: each quad's level choice (mipAt, its lambda from quadLambdas; the
-// base level's without a lambda where lambdaFree); where
-// every quad reads one level alone with GL_NEAREST (each its own level), all in one kernel
-// (filter::nearestQuadBatch), and likewise three or four quads with GL_LINEAR on one and the
-// same level (filter::bilinearQuadBatch), two with GL_LINEAR on a level each in
-// filter::bilinearQuadPair (eight lanes: the batch of sixteen with eight idle was slower than
-// two quad kernels; not for R8, as in sampleQuadPair2D), two quads that blend two levels with
-// GL_NEAREST in one batch of four (nearestBlendedQuads); otherwise each quad as
+// base level's without a lambda where lambdaFree). Where every quad reads one level alone
+// with GL_NEAREST (each its own level), all in one kernel (filter::nearestQuadBatch); three or
+// four quads with GL_LINEAR on one and the same level likewise (filter::bilinearQuadBatch), two
+// with GL_LINEAR on a level each in filter::bilinearQuadPair (eight lanes: the batch of
+// sixteen with eight idle was slower than two quad kernels); two quads that blend two levels
+// with GL_NEAREST in one batch of four (nearestBlendedQuads); any other quad as
 // sampleChosenQuadRgba8.
 template <int Count>
 [[gnu::noinline]] void sampleQuadsIsotropic(const Texture& tex, const SamplerState& s, const vec2* c, float bias,
@@ -779,9 +778,7 @@ template <int Count>
   if (single && m[0].linear && Count > 2 && sameLevel &&
       filter::bilinearQuadBatch(levels[0], wrap, c, Count, lanes, out))
     return;
-  if (single && m[0].linear && Count == 2 && tex.channels() > 1 &&
-      filter::bilinearQuadPair(levels, wrap, c, lanes, out))
-    return;
+  if (single && m[0].linear && Count == 2 && filter::bilinearQuadPair(levels, wrap, c, lanes, out)) return;
   for (int q = 0; q < Count; ++q) {
     // two quads that both blend two levels with GL_NEAREST in one batch
     auto nearestBlended = [&](int r) { return r < Count && m[r].next >= 0 && !m[r].linear; };
@@ -842,9 +839,9 @@ void sampleQuadBatch2D(const Texture& tex, const SamplerState& s, const vec2* c,
 
 // Two quads (lanes 0-3 and 4-7), as sampleQuadBatch2D<2> but written out: the pair kernel's
 // case first, in the fewest instructions (plane's common case; the loops of the general batch
-// were measured 1.6 % slower there), then two quads on one level each (filter::bilinearQuadPair;
-// an R8 texture's quads by the quad kernel, which filters its one channel alone: bump's two
-// magnified quads were 2.5 % slower in the pair kernel).
+// were measured 1.6 % slower there), then two quads on one level each (filter::bilinearQuadPair,
+// an R8 texture's too: bump's height map 2.6 % faster so than in two quad kernels that filter
+// its red channel alone).
 void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8], float bias, unsigned lanes,
                       vec4 out[8]) {
   if (!commonTrilinear(tex, s)) {
@@ -865,7 +862,7 @@ void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8]
                                           {l[3]->texels.data(), l[3]->width, l[3]->height}};
     const float weight[2] = {m[0].weight, m[1].weight};
     if (filter::trilinearQuadPair(levels, wrap, weight, c, lanes, out)) return;
-  } else if (!m[0].blended && !m[1].blended && tex.channels() > 1) {  // a level each: magnified, or past the last
+  } else if (!m[0].blended && !m[1].blended) {  // a level each: magnified, or past the last
     const TextureLevel &l0 = tex.levelInUse(m[0].level), &l1 = tex.levelInUse(m[1].level);
     const filter::LevelRgba8 levels[2] = {{l0.texels.data(), l0.width, l0.height},
                                           {l1.texels.data(), l1.width, l1.height}};
