@@ -1257,6 +1257,62 @@ bool sampleQuadCubeLevel(const TextureCube& tex, const MipChoice& m, const CubeQ
   return filter::bilinearQuadCube({l.texels.data(), l.width}, quad, lanes, out);
 }
 
+#if defined(__x86_64__)
+// sameBlendedLevels of a pair's two quads at once (f[q], bits 4q .. 4q + 3 of `lanes`), quad q
+// in the 128-bit half q of each register: true where it is true for both, with the same
+// level[q] and weight[4q .. 4q + 3], by the same operations (cubeLambdas' too) on eight lanes.
+__attribute__((target("avx2"))) bool pairBlendedLevelsAvx2(const TextureCube& tex, const SamplerState& s,
+                                                            const CubeQuadFaces f[2], float bias, unsigned lanes,
+                                                            int level[2], float weight[8]) {
+  const unsigned quad0 = lanes & 0xfu, quad1 = (lanes >> 4) & 0xfu;
+  if (quad0 == 0 || quad1 == 0 || (f[0].positive & quad0) != quad0 || (f[1].positive & quad1) != quad1) return false;
+  const __m256i bits = _mm256_castps_si256(_mm256_set_m128(_mm_loadu_ps(f[1].rho2), _mm_loadu_ps(f[0].rho2)));
+  const __m256i biased = _mm256_srli_epi32(bits, 23);  // the sign bit too: negative rho^2 is >= 256
+  const __m256i normal = _mm256_and_si256(_mm256_cmpgt_epi32(biased, _mm256_setzero_si256()),
+                                          _mm256_cmpgt_epi32(_mm256_set1_epi32(255), biased));
+  if ((unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(normal))) & lanes) != lanes) return false;
+  const __m256 mantissa = _mm256_castsi256_ps(
+      _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x7fffff)), _mm256_set1_epi32(0x3f800000)));
+  const __m256 fraction = _mm256_sub_ps(mantissa, _mm256_set1_ps(1.0f));
+  const __m256 exponent = _mm256_cvtepi32_ps(_mm256_sub_epi32(biased, _mm256_set1_epi32(127)));
+  __m256 lambda = _mm256_mul_ps(_mm256_set1_ps(0.5f), _mm256_add_ps(exponent, fraction));  // log2Rho: 0.5 (E + f)
+  lambda = _mm256_add_ps(_mm256_add_ps(lambda, _mm256_set1_ps(s.lodBias)), _mm256_set1_ps(bias));
+  if (unsigned(_mm256_movemask_ps(_mm256_cmp_ps(lambda, lambda, _CMP_UNORD_Q))) & lanes) return false;
+  lambda = _mm256_min_ps(_mm256_max_ps(lambda, _mm256_set1_ps(s.minLod)), _mm256_set1_ps(s.maxLod));
+  const float top = float(tex.lastLevel() - tex.baseLevel());
+  const __m256i whole = _mm256_cvttps_epi32(lambda);
+  const __m256 frac = _mm256_sub_ps(lambda, _mm256_cvtepi32_ps(whole));
+  const __m256 between = _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(lambda, _mm256_setzero_ps(), _CMP_GT_OQ),
+                                                     _mm256_cmp_ps(lambda, _mm256_set1_ps(top), _CMP_LT_OQ)),
+                                       _mm256_cmp_ps(frac, _mm256_setzero_ps(), _CMP_NEQ_UQ));
+  if ((unsigned(_mm256_movemask_ps(between)) & lanes) != lanes) return false;
+  alignas(32) int wholes[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(wholes), whole);
+  const int first0 = wholes[std::countr_zero(quad0)], first1 = wholes[4 + std::countr_zero(quad1)];
+  const __m256i same = _mm256_cmpeq_epi32(whole, _mm256_setr_epi32(first0, first0, first0, first0, first1, first1,
+                                                                    first1, first1));
+  if ((unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(same))) & lanes) != lanes) return false;
+  level[0] = tex.baseLevel() + first0;
+  level[1] = tex.baseLevel() + first1;
+  _mm256_storeu_ps(weight, frac);
+  return true;
+}
+#endif
+
+// sameBlendedLevels of both quads of a pair (lanes: bits 4q .. 4q + 3 for quad q), eight
+// lanes at once where the CPU has AVX2.
+bool pairBlendedLevels(const TextureCube& tex, const SamplerState& s, const CubeQuadFaces f[2], float bias,
+                       unsigned lanes, int level[2], float weight[8]) {
+  if ((s.minFilter != MinFilter::LinearMipmapLinear && s.minFilter != MinFilter::NearestMipmapLinear) ||
+      s.lodLog2 != LodLog2::Llvmpipe || !(s.minLod <= s.maxLod))
+    return false;
+#if defined(__x86_64__)
+  if (simd::active() != simd::Level::Scalar) return pairBlendedLevelsAvx2(tex, s, f, bias, lanes, level, weight);
+#endif
+  return sameBlendedLevels(tex, s, f[0], bias, lanes & 0xfu, level[0], weight) &&
+         sameBlendedLevels(tex, s, f[1], bias, (lanes >> 4) & 0xfu, level[1], weight + 4);
+}
+
 // GL_NEAREST_MIPMAP_LINEAR for a quad's lanes that all blend levels[0] and levels[1]
 // (sameBlendedLevels' weights): each lane's texel on both in one filter::nearestQuadPairCube,
 // then sampleQuadCubeLaneByLane's blend. Returns false (nothing written) where the kernel
@@ -1413,9 +1469,7 @@ void sampleQuadPairCube(const TextureCube& tex, const SamplerState& s, const Vec
   const unsigned quadLanes[2] = {lanes & 0xfu, (lanes >> 4) & 0xfu};
   int level[2];
   float weight[8];
-  if (s.minFilter == MinFilter::LinearMipmapLinear &&
-      sameBlendedLevels(tex, s, faces[0], bias, quadLanes[0], level[0], weight) &&
-      sameBlendedLevels(tex, s, faces[1], bias, quadLanes[1], level[1], weight + 4)) {
+  if (s.minFilter == MinFilter::LinearMipmapLinear && pairBlendedLevels(tex, s, faces, bias, lanes, level, weight)) {
     const TextureLevel* l[4] = {&tex.levelInUse(level[0]), &tex.levelInUse(level[0] + 1), &tex.levelInUse(level[1]),
                                 &tex.levelInUse(level[1] + 1)};
     const filter::CubeLevelRgba8 levels[4] = {{l[0]->texels.data(), l[0]->width},

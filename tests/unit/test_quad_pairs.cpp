@@ -376,6 +376,11 @@ TEST(QuadPairs, CubeMapPairsAreTwoQuadsOnEverySimdLevel) {
                                MinFilter::LinearMipmapNearest, MinFilter::NearestMipmapLinear, MinFilter::EWA});
       s.magFilter = make.pick({MagFilter::Nearest, MagFilter::Linear});
     }
+    if (make.integer(0, 4) == 0) {  // the LOD clamps, a range or one that pins lambda, and the sampler's bias
+      s.minLod = make.pick({-1.0f, 0.5f, 1.5f});
+      s.maxLod = s.minLod + make.pick({0.0f, 0.75f, 2.0f});
+      s.lodBias = make.pick({0.0f, 0.6f, -0.4f});
+    }
     vec3 r[8];
     for (int q = 0; q < 2; ++q) {
       // A direction anywhere (every face), a footprint of 2^k texels of the base level
