@@ -601,52 +601,61 @@ bool bilinearQuadPairAvx512(const LevelRgba8 levels[2], const QuadWrap& wrap, co
 #undef TEXEL_TRILINEAR_QUAD
 #undef TEXEL_KERNEL_FOR
 
-// The body of trilinearQuadCube for both AVX targets: lanes 0-3 are the quad's lanes on the
-// lower level, 4-7 on the upper; a lane's texel (i, j) on its face is texel
-// (face n + j) n + i of the level (sample.cpp's filterCubeLevel, inside the face).
-#define TEXEL_TRILINEAR_QUAD_CUBE                                                                               \
-  const __m128 s4 = _mm_loadu_ps(s), t4 = _mm_loadu_ps(t);                                                    \
+// The front half of the cube kernels of two levels or two quads (trilinearQuadCube,
+// bilinearQuadPairCube): from each lane's face coordinates s8, t8 and face face8 (lanes 0-3 on
+// `lower`, 4-7 on `upper`) and the lanes running8 that run, the footprints' fractions a, b and
+// their Q15 texels (TEXEL_TRILINEAR_Q15_TEXELS); a lane's texel (i, j) on its face is texel
+// (face n + j) n + i of its level (sample.cpp's filterCubeLevel, inside the face). Returns false
+// where a running lane's footprint crosses its face's edge or is out of floorToInt's range.
+#define TEXEL_CUBE_FOOTPRINTS                                                                                 \
   const float nl = float(lower.size), nu = float(upper.size);                                                 \
   const __m256 n = _mm256_setr_ps(nl, nl, nl, nl, nu, nu, nu, nu);                                            \
   const __m256 half = _mm256_set1_ps(0.5f);                                                                   \
-  const __m256 x = _mm256_sub_ps(_mm256_mul_ps(_mm256_set_m128(s4, s4), n), half);                            \
-  const __m256 y = _mm256_sub_ps(_mm256_mul_ps(_mm256_set_m128(t4, t4), n), half);                            \
-  /* floorToInt's range, |x| < 2^30 (false for NaN), on every lane that runs, on both levels */               \
+  const __m256 x = _mm256_sub_ps(_mm256_mul_ps(s8, n), half), y = _mm256_sub_ps(_mm256_mul_ps(t8, n), half);  \
+  /* floorToInt's range, |x| < 2^30 (false for NaN), on every lane that runs */                               \
   const __m256 absMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));                                  \
   const __m256 range = _mm256_set1_ps(1073741824.0f);                                                         \
   const int inRange = _mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(_mm256_and_ps(x, absMask), range, _CMP_LT_OQ), \
                                                        _mm256_cmp_ps(_mm256_and_ps(y, absMask), range, _CMP_LT_OQ))); \
-  const unsigned both = (lanes & 0xfu) | (lanes & 0xfu) << 4;                                                 \
-  if ((unsigned(inRange) & both) != both) return false;                                                        \
+  if ((unsigned(inRange) & running8) != running8) return false;                                               \
   const __m256i tx = _mm256_cvttps_epi32(x), ty = _mm256_cvttps_epi32(y);                                     \
   const __m256i i0 = _mm256_add_epi32(tx, _mm256_castps_si256(_mm256_cmp_ps(x, _mm256_cvtepi32_ps(tx), _CMP_LT_OQ))); \
   const __m256i j0 = _mm256_add_epi32(ty, _mm256_castps_si256(_mm256_cmp_ps(y, _mm256_cvtepi32_ps(ty), _CMP_LT_OQ))); \
-  /* inside the face on both levels: 0 <= i0, j0 and i0 + 1, j0 + 1 < n */                                    \
-  const __m256i ni = _mm256_setr_epi32(lower.size, lower.size, lower.size, lower.size, upper.size, upper.size,   \
-                                       upper.size, upper.size);                                                \
-  const __m256i last = _mm256_sub_epi32(ni, _mm256_set1_epi32(1)), origin = _mm256_setzero_si256();             \
+  /* inside the face: 0 <= i0, j0 and i0 + 1, j0 + 1 < n */                                                   \
+  const __m256i ni = _mm256_setr_epi32(lower.size, lower.size, lower.size, lower.size, upper.size, upper.size, \
+                                       upper.size, upper.size);                                               \
+  const __m256i last = _mm256_sub_epi32(ni, _mm256_set1_epi32(1)), origin = _mm256_setzero_si256();           \
   const __m256i outside = _mm256_or_si256(_mm256_or_si256(_mm256_cmpgt_epi32(origin, i0), _mm256_cmpgt_epi32(origin, j0)), \
                                           _mm256_or_si256(_mm256_cmpgt_epi32(_mm256_add_epi32(i0, _mm256_set1_epi32(1)), last), \
                                                           _mm256_cmpgt_epi32(_mm256_add_epi32(j0, _mm256_set1_epi32(1)), last))); \
-  if (unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(outside))) & both) return false;                       \
+  if (unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(outside))) & running8) return false;                    \
   const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();                                        \
   __m256 a = _mm256_sub_ps(x, _mm256_cvtepi32_ps(i0)), b = _mm256_sub_ps(y, _mm256_cvtepi32_ps(j0));          \
-  a = _mm256_and_ps(a, _mm256_and_ps(_mm256_cmp_ps(a, zero, _CMP_GE_OQ), _mm256_cmp_ps(a, one, _CMP_LT_OQ)));  \
-  b = _mm256_and_ps(b, _mm256_and_ps(_mm256_cmp_ps(b, zero, _CMP_GE_OQ), _mm256_cmp_ps(b, one, _CMP_LT_OQ)));  \
-  const __m128i f4 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(face));                                 \
-  const __m256i row = _mm256_add_epi32(_mm256_mullo_epi32(_mm256_set_m128i(f4, f4), ni), j0);                 \
+  a = _mm256_and_ps(a, _mm256_and_ps(_mm256_cmp_ps(a, zero, _CMP_GE_OQ), _mm256_cmp_ps(a, one, _CMP_LT_OQ))); \
+  b = _mm256_and_ps(b, _mm256_and_ps(_mm256_cmp_ps(b, zero, _CMP_GE_OQ), _mm256_cmp_ps(b, one, _CMP_LT_OQ))); \
+  const __m256i row = _mm256_add_epi32(_mm256_mullo_epi32(face8, ni), j0);                                    \
   const __m256i index00 = _mm256_add_epi32(_mm256_mullo_epi32(row, ni), i0);                                  \
   const int* baseLower = reinterpret_cast<const int*>(lower.texels);                                          \
   const int* baseUpper = reinterpret_cast<const int*>(upper.texels);                                          \
   /* inside the face, (i0, j) and (i0 + 1, j) are neighbours in memory; lanes that do not run */              \
   /* read texels 0 and 1 */                                                                                   \
-  const __m256i running = _mm256_setr_epi32(-int(lanes & 1u), -int((lanes >> 1) & 1u), -int((lanes >> 2) & 1u), \
-                                            -int((lanes >> 3) & 1u), -int(lanes & 1u), -int((lanes >> 1) & 1u),  \
-                                            -int((lanes >> 2) & 1u), -int((lanes >> 3) & 1u));                \
+  const __m256i running = _mm256_cmpgt_epi32(                                                                 \
+      _mm256_and_si256(_mm256_set1_epi32(int(running8)), _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128)),     \
+      _mm256_setzero_si256());                                                                                \
   __m256i t00, t10, t01, t11;                                                                                 \
   TEXEL_GATHER_TEXEL_PAIRS(_mm256_and_si256(index00, running),                                                \
                            _mm256_and_si256(_mm256_add_epi32(index00, ni), running))                          \
-  TEXEL_TRILINEAR_Q15_TEXELS                                                                                  \
+  TEXEL_TRILINEAR_Q15_TEXELS
+
+// The body of trilinearQuadCube for both AVX targets: lanes 0-3 are the quad's lanes on the
+// lower level, 4-7 on the upper.
+#define TEXEL_TRILINEAR_QUAD_CUBE                                                                             \
+  const __m128 s4 = _mm_loadu_ps(s), t4 = _mm_loadu_ps(t);                                                    \
+  const __m256 s8 = _mm256_set_m128(s4, s4), t8 = _mm256_set_m128(t4, t4);                                    \
+  const __m128i f4 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(face));                                 \
+  const __m256i face8 = _mm256_set_m128i(f4, f4);                                                             \
+  const unsigned running8 = (lanes & 0xfu) | (lanes & 0xfu) << 4;                                             \
+  TEXEL_CUBE_FOOTPRINTS                                                                                       \
   const __m128 wUpper = _mm_loadu_ps(weight), wLower = _mm_sub_ps(_mm_set1_ps(1.0f), wUpper);                 \
   TEXEL_TRILINEAR_FILTER_AND_BLEND
 
@@ -665,49 +674,14 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) bool trilinearQuadCubeAvx51
 // The body of bilinearQuadPairCube for both AVX targets: lanes 0-3 are quad 0's lanes on
 // levels[0], 4-7 quad 1's on levels[1], each lane on its own face, filtered as
 // TEXEL_TRILINEAR_QUAD_CUBE filters each level (the same operations), without the blend.
-#define TEXEL_BILINEAR_QUAD_PAIR_CUBE                                                                          \
-  const __m256 s8 = _mm256_set_m128(_mm_loadu_ps(quads[1].s), _mm_loadu_ps(quads[0].s));                       \
-  const __m256 t8 = _mm256_set_m128(_mm_loadu_ps(quads[1].t), _mm_loadu_ps(quads[0].t));                       \
-  const CubeLevelRgba8 lower = levels[0], upper = levels[1];                                                   \
-  const float nl = float(lower.size), nu = float(upper.size);                                                  \
-  const __m256 n = _mm256_setr_ps(nl, nl, nl, nl, nu, nu, nu, nu);                                             \
-  const __m256 half = _mm256_set1_ps(0.5f);                                                                    \
-  const __m256 x = _mm256_sub_ps(_mm256_mul_ps(s8, n), half), y = _mm256_sub_ps(_mm256_mul_ps(t8, n), half);   \
-  /* floorToInt's range, |x| < 2^30 (false for NaN), on every lane that runs */                                \
-  const __m256 absMask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));                                   \
-  const __m256 range = _mm256_set1_ps(1073741824.0f);                                                          \
-  const int inRange = _mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(_mm256_and_ps(x, absMask), range, _CMP_LT_OQ), \
-                                                       _mm256_cmp_ps(_mm256_and_ps(y, absMask), range, _CMP_LT_OQ))); \
-  if ((unsigned(inRange) & pairLanes) != pairLanes) return false;                                              \
-  const __m256i tx = _mm256_cvttps_epi32(x), ty = _mm256_cvttps_epi32(y);                                      \
-  const __m256i i0 = _mm256_add_epi32(tx, _mm256_castps_si256(_mm256_cmp_ps(x, _mm256_cvtepi32_ps(tx), _CMP_LT_OQ))); \
-  const __m256i j0 = _mm256_add_epi32(ty, _mm256_castps_si256(_mm256_cmp_ps(y, _mm256_cvtepi32_ps(ty), _CMP_LT_OQ))); \
-  /* inside the face: 0 <= i0, j0 and i0 + 1, j0 + 1 < n */                                                    \
-  const __m256i ni = _mm256_setr_epi32(lower.size, lower.size, lower.size, lower.size, upper.size, upper.size, \
-                                       upper.size, upper.size);                                                \
-  const __m256i last = _mm256_sub_epi32(ni, _mm256_set1_epi32(1)), origin = _mm256_setzero_si256();            \
-  const __m256i outside = _mm256_or_si256(_mm256_or_si256(_mm256_cmpgt_epi32(origin, i0), _mm256_cmpgt_epi32(origin, j0)), \
-                                          _mm256_or_si256(_mm256_cmpgt_epi32(_mm256_add_epi32(i0, _mm256_set1_epi32(1)), last), \
-                                                          _mm256_cmpgt_epi32(_mm256_add_epi32(j0, _mm256_set1_epi32(1)), last))); \
-  if (unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(outside))) & pairLanes) return false;                    \
-  const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();                                         \
-  __m256 a = _mm256_sub_ps(x, _mm256_cvtepi32_ps(i0)), b = _mm256_sub_ps(y, _mm256_cvtepi32_ps(j0));           \
-  a = _mm256_and_ps(a, _mm256_and_ps(_mm256_cmp_ps(a, zero, _CMP_GE_OQ), _mm256_cmp_ps(a, one, _CMP_LT_OQ)));  \
-  b = _mm256_and_ps(b, _mm256_and_ps(_mm256_cmp_ps(b, zero, _CMP_GE_OQ), _mm256_cmp_ps(b, one, _CMP_LT_OQ)));  \
-  const __m256i face8 = _mm256_set_m128i(_mm_loadu_si128(reinterpret_cast<const __m128i*>(quads[1].face)),     \
-                                         _mm_loadu_si128(reinterpret_cast<const __m128i*>(quads[0].face)));    \
-  const __m256i row = _mm256_add_epi32(_mm256_mullo_epi32(face8, ni), j0);                                     \
-  const __m256i index00 = _mm256_add_epi32(_mm256_mullo_epi32(row, ni), i0);                                   \
-  const int* baseLower = reinterpret_cast<const int*>(lower.texels);                                           \
-  const int* baseUpper = reinterpret_cast<const int*>(upper.texels);                                           \
-  /* lanes that do not run read texels 0 and 1 */                                                              \
-  const __m256i running = _mm256_cmpgt_epi32(                                                                  \
-      _mm256_and_si256(_mm256_set1_epi32(int(pairLanes)), _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128)),     \
-      _mm256_setzero_si256());                                                                                 \
-  __m256i t00, t10, t01, t11;                                                                                  \
-  TEXEL_GATHER_TEXEL_PAIRS(_mm256_and_si256(index00, running),                                                 \
-                           _mm256_and_si256(_mm256_add_epi32(index00, ni), running))                           \
-  TEXEL_TRILINEAR_Q15_TEXELS                                                                                   \
+#define TEXEL_BILINEAR_QUAD_PAIR_CUBE                                                                         \
+  const __m256 s8 = _mm256_set_m128(_mm_loadu_ps(quads[1].s), _mm_loadu_ps(quads[0].s));                      \
+  const __m256 t8 = _mm256_set_m128(_mm_loadu_ps(quads[1].t), _mm_loadu_ps(quads[0].t));                      \
+  const __m256i face8 = _mm256_set_m128i(_mm_loadu_si128(reinterpret_cast<const __m128i*>(quads[1].face)),    \
+                                         _mm_loadu_si128(reinterpret_cast<const __m128i*>(quads[0].face)));   \
+  const CubeLevelRgba8 lower = levels[0], upper = levels[1];                                                  \
+  const unsigned running8 = pairLanes;                                                                        \
+  TEXEL_CUBE_FOOTPRINTS                                                                                       \
   TEXEL_FILTER_AND_STORE_PAIR
 
 __attribute__((target("avx2"))) bool bilinearQuadPairCubeAvx2(const CubeLevelRgba8 levels[2],
@@ -724,6 +698,7 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadPairCubeAv
 
 #undef TEXEL_BILINEAR_QUAD_PAIR_CUBE
 #undef TEXEL_FILTER_AND_STORE_PAIR
+
 // The body of nearestQuadPairCube for both AVX targets: lanes 0-3 quad 0's on levels[0], 4-7
 // quad 1's on levels[1]; each lane's texel (floor(s n), floor(t n)) of its face, as sample.cpp's
 // filterCubeLevel takes it inside the face, decoded as decodeRgba8 decodes it.
@@ -788,6 +763,7 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) bool nearestQuadPairCubeAvx
 #undef TEXEL_NEAREST_QUAD_PAIR_CUBE
 
 #undef TEXEL_TRILINEAR_QUAD_CUBE
+#undef TEXEL_CUBE_FOOTPRINTS
 #undef TEXEL_TRILINEAR_FILTER_AND_BLEND
 #undef TEXEL_TRILINEAR_Q15_TEXELS
 #undef TEXEL_BORDER_SELECT

@@ -1102,7 +1102,8 @@ TEXEL_AVX2 void cubePairFacesAvx2(const TextureCube& tex, const Vec3x4 r[2], boo
                  dtc = _mm256_mul_ps(axes.tcSign, axes.tc(y, z));
     const __m256 du = _mm256_sub_ps(_mm256_mul_ps(dsc, ma), _mm256_mul_ps(sc, dma));
     const __m256 dv = _mm256_sub_ps(_mm256_mul_ps(dtc, ma), _mm256_mul_ps(tc, dma));
-    const __m256 u = _mm256_mul_ps(_mm256_div_ps(du, denominator), n), v = _mm256_mul_ps(_mm256_div_ps(dv, denominator), n);
+    const __m256 u = _mm256_mul_ps(_mm256_div_ps(du, denominator), n);
+    const __m256 v = _mm256_mul_ps(_mm256_div_ps(dv, denominator), n);
     length[k] = _mm256_add_ps(_mm256_mul_ps(u, u), _mm256_mul_ps(v, v));
   }
   // maxOf(dx's, dy's): select(a < b, b, a)
