@@ -1227,6 +1227,14 @@ bool sameSingleLevel(const TextureCube& tex, const SamplerState& s, const CubeQu
   return true;
 }
 
+// Whether sameSingleLevel decides a quad without a chooseMip per lane: for a lambdaFree sampler
+// or a mipmap-nearest filter. (For a quad of the other filters that reads one level — magnified,
+// say — the lanes' chooseMip and the kernel's idle half cost more than the lane-by-lane path:
+// BM_SampleCubeQuad 108 -> 125 us; a pair's two quads fill the kernel and gain.)
+bool singleLevelAtOnce(const SamplerState& s) {
+  return lambdaFree(s) || s.minFilter == MinFilter::NearestMipmapNearest || s.minFilter == MinFilter::LinearMipmapNearest;
+}
+
 // GL_NEAREST (eq. 8.9) on one level of an RGBA8 cube map for the running lanes of a quad,
 // exactly filterCubeLevel's: each lane's texel (floorToInt(s n), floorToInt(t n)) on its
 // face, decoded. Returns false (nothing written) where a lane's texel lies outside its face
@@ -1423,8 +1431,8 @@ void sampleQuadCubeFaces(const TextureCube& tex, const SamplerState& s, const Cu
             ? filter::trilinearQuadCube(levels[0], levels[1], faces.face, faces.s, faces.t, weight, lanes, out)
             : nearestBlendedCube(levels, faces, weight, lanes, out))
       return;
-  } else if (MipChoice m;
-             sameSingleLevel(tex, s, faces, bias, lanes, m) && sampleQuadCubeLevel(tex, m, faces, lanes, out)) {
+  } else if (MipChoice m; singleLevelAtOnce(s) && sameSingleLevel(tex, s, faces, bias, lanes, m) &&
+                           sampleQuadCubeLevel(tex, m, faces, lanes, out)) {
     return;
   }
   sampleQuadCubeLaneByLane(tex, s, faces, bias, lanes, out);
