@@ -180,7 +180,8 @@ bool trilinearQuadPairWrapAvx512(const LevelRgba8 levels[4], Wrap s, Wrap t, con
 // any channel count, wrap, c + 4q, ...) gives lane k, the eight footprints in 256-bit
 // registers (trilinearQuad's front half, without its blend): two magnified quads of a pair,
 // or two on a texture without mipmaps. In every wrap mode; returns false (nothing written)
-// without AVX2, or where bilinearQuad would return false for either quad.
+// without AVX2, or where a running lane's coordinate is outside bilinearQuad's range (the
+// remainder's, 2^22, for both quads where either level takes one).
 bool bilinearQuadPairAvx2(const LevelRgba8 levels[2], const QuadWrap& wrap, const vec2 c[8], unsigned lanes,
                           vec4 out[8]);
 bool bilinearQuadPairAvx512(const LevelRgba8 levels[2], const QuadWrap& wrap, const vec2 c[8], unsigned lanes,
