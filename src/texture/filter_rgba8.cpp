@@ -671,6 +671,17 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) bool trilinearQuadCubeAvx51
   TEXEL_TRILINEAR_QUAD_CUBE
 }
 
+// A kernel of two cube quads, Name##Avx2 and Name##Avx512, with Body (a macro) as both bodies.
+#define TEXEL_PAIR_CUBE_KERNELS(Name, Body)                                                                   \
+  __attribute__((target("avx2"))) bool Name##Avx2(const CubeLevelRgba8 levels[2], const CubeQuadLanes quads[2], \
+                                                  unsigned pairLanes, vec4* pairOut) {                        \
+    Body                                                                                                      \
+  }                                                                                                           \
+  __attribute__((target("avx512f,avx512bw,avx512vl"))) bool Name##Avx512(                                     \
+      const CubeLevelRgba8 levels[2], const CubeQuadLanes quads[2], unsigned pairLanes, vec4* pairOut) {      \
+    Body                                                                                                      \
+  }
+
 // The body of bilinearQuadPairCube for both AVX targets: lanes 0-3 are quad 0's lanes on
 // levels[0], 4-7 quad 1's on levels[1], each lane on its own face, filtered as
 // TEXEL_TRILINEAR_QUAD_CUBE filters each level (the same operations), without the blend.
@@ -684,17 +695,7 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) bool trilinearQuadCubeAvx51
   TEXEL_CUBE_FOOTPRINTS                                                                                       \
   TEXEL_FILTER_AND_STORE_PAIR
 
-__attribute__((target("avx2"))) bool bilinearQuadPairCubeAvx2(const CubeLevelRgba8 levels[2],
-                                                              const CubeQuadLanes quads[2], unsigned pairLanes,
-                                                              vec4* pairOut) {
-  TEXEL_BILINEAR_QUAD_PAIR_CUBE
-}
-
-__attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[2],
-                                                                                      const CubeQuadLanes quads[2],
-                                                                                      unsigned pairLanes, vec4* pairOut) {
-  TEXEL_BILINEAR_QUAD_PAIR_CUBE
-}
+TEXEL_PAIR_CUBE_KERNELS(bilinearQuadPairCube, TEXEL_BILINEAR_QUAD_PAIR_CUBE)
 
 #undef TEXEL_BILINEAR_QUAD_PAIR_CUBE
 #undef TEXEL_FILTER_AND_STORE_PAIR
@@ -748,19 +749,10 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadPairCubeAv
   }                                                                                                           \
   return true;
 
-__attribute__((target("avx2"))) bool nearestQuadPairCubeAvx2(const CubeLevelRgba8 levels[2],
-                                                             const CubeQuadLanes quads[2], unsigned pairLanes,
-                                                             vec4* pairOut) {
-  TEXEL_NEAREST_QUAD_PAIR_CUBE
-}
-
-__attribute__((target("avx512f,avx512bw,avx512vl"))) bool nearestQuadPairCubeAvx512(const CubeLevelRgba8 levels[2],
-                                                                                     const CubeQuadLanes quads[2],
-                                                                                     unsigned pairLanes, vec4* pairOut) {
-  TEXEL_NEAREST_QUAD_PAIR_CUBE
-}
+TEXEL_PAIR_CUBE_KERNELS(nearestQuadPairCube, TEXEL_NEAREST_QUAD_PAIR_CUBE)
 
 #undef TEXEL_NEAREST_QUAD_PAIR_CUBE
+#undef TEXEL_PAIR_CUBE_KERNELS
 
 #undef TEXEL_TRILINEAR_QUAD_CUBE
 #undef TEXEL_CUBE_FOOTPRINTS
