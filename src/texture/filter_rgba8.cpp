@@ -397,20 +397,26 @@ bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int chann
   __m256i q01Low = TEXEL_Q15_LOW(t01), q01High = TEXEL_Q15_HIGH(t01);                                          \
   __m256i q11Low = TEXEL_Q15_LOW(t11), q11High = TEXEL_Q15_HIGH(t11);
 
+// Eq. 8.11 in Q15 on the eight footprints of a 256-bit kernel: from their fractions a, b and
+// Q15 texels (TEXEL_TRILINEAR_Q15_TEXELS), sumLow (each half's footprints 0, 1) and sumHigh
+// (footprints 2, 3), four 16-bit channels each.
+#define TEXEL_FILTER_Q15_SUMS                                                                                 \
+  const __m256 scale = _mm256_set1_ps(32768.0f);                                                              \
+  const __m256i wa = _mm256_cvttps_epi32(_mm256_mul_ps(a, scale));                                            \
+  const __m256i wb = _mm256_cvttps_epi32(_mm256_mul_ps(b, scale));                                            \
+  const __m256i faLow = _mm256_shuffle_epi8(wa, spreadLow), faHigh = _mm256_shuffle_epi8(wa, spreadHigh);     \
+  const __m256i sumLow = TEXEL_LERP_Q15_256(TEXEL_LERP_Q15_256(q00Low, q10Low, faLow),                        \
+                                            TEXEL_LERP_Q15_256(q01Low, q11Low, faLow),                        \
+                                            _mm256_shuffle_epi8(wb, spreadLow));                              \
+  const __m256i sumHigh = TEXEL_LERP_Q15_256(TEXEL_LERP_Q15_256(q00High, q10High, faHigh),                    \
+                                             TEXEL_LERP_Q15_256(q01High, q11High, faHigh),                    \
+                                             _mm256_shuffle_epi8(wb, spreadHigh));
+
 // The second half of both trilinear kernels: from the eight footprints' fractions a, b, their
 // Q15 texels (TEXEL_TRILINEAR_Q15_TEXELS) and the blend weights wLower, wUpper of each lane,
 // the filtered colours in out[lane].
 #define TEXEL_TRILINEAR_FILTER_AND_BLEND                                                                        \
-  const __m256 scale = _mm256_set1_ps(32768.0f);                                                              \
-  const __m256i wa = _mm256_cvttps_epi32(_mm256_mul_ps(a, scale));                                           \
-  const __m256i wb = _mm256_cvttps_epi32(_mm256_mul_ps(b, scale));                                           \
-  const __m256i faLow = _mm256_shuffle_epi8(wa, spreadLow), faHigh = _mm256_shuffle_epi8(wa, spreadHigh);      \
-  const __m256i sumLow = TEXEL_LERP_Q15_256(TEXEL_LERP_Q15_256(q00Low, q10Low, faLow),                          \
-                                            TEXEL_LERP_Q15_256(q01Low, q11Low, faLow),                          \
-                                            _mm256_shuffle_epi8(wb, spreadLow));                               \
-  const __m256i sumHigh = TEXEL_LERP_Q15_256(TEXEL_LERP_Q15_256(q00High, q10High, faHigh),                      \
-                                             TEXEL_LERP_Q15_256(q01High, q11High, faHigh),                      \
-                                             _mm256_shuffle_epi8(wb, spreadHigh));                             \
+  TEXEL_FILTER_Q15_SUMS                                                                                       \
   /* as floats, each lane's vec4 in turn; eq. 8.13's blend, as sample.cpp writes it: */                       \
   /* (1 - w) lower + w upper, lanes 0, 1 in one register and 2, 3 in the other */                             \
   const __m256 lower01 = TEXEL_Q15_TO_FLOAT(_mm256_castsi256_si128(sumLow));                                 \
@@ -541,16 +547,7 @@ bool trilinearQuadAvx512(LevelRgba8 lower, LevelRgba8 upper, const QuadWrap& wra
 // filters each level, without the blend: quad 0's lanes from the registers' low halves, quad
 // 1's from the high, written to pairOut[0..3] and pairOut[4..7] for the lanes of pairLanes.
 #define TEXEL_FILTER_AND_STORE_PAIR                                                                           \
-  const __m256 scale = _mm256_set1_ps(32768.0f);                                                              \
-  const __m256i wa = _mm256_cvttps_epi32(_mm256_mul_ps(a, scale));                                            \
-  const __m256i wb = _mm256_cvttps_epi32(_mm256_mul_ps(b, scale));                                            \
-  const __m256i faLow = _mm256_shuffle_epi8(wa, spreadLow), faHigh = _mm256_shuffle_epi8(wa, spreadHigh);     \
-  const __m256i sumLow = TEXEL_LERP_Q15_256(TEXEL_LERP_Q15_256(q00Low, q10Low, faLow),                        \
-                                            TEXEL_LERP_Q15_256(q01Low, q11Low, faLow),                        \
-                                            _mm256_shuffle_epi8(wb, spreadLow));                              \
-  const __m256i sumHigh = TEXEL_LERP_Q15_256(TEXEL_LERP_Q15_256(q00High, q10High, faHigh),                    \
-                                             TEXEL_LERP_Q15_256(q01High, q11High, faHigh),                    \
-                                             _mm256_shuffle_epi8(wb, spreadHigh));                            \
+  TEXEL_FILTER_Q15_SUMS                                                                                       \
   if (const unsigned lanes = pairLanes & 0xfu) {                                                              \
     vec4* const out = pairOut;                                                                                \
     TEXEL_STORE_LANES(TEXEL_Q15_TO_FLOAT(_mm256_castsi256_si128(sumLow)),                                     \
@@ -757,6 +754,7 @@ TEXEL_PAIR_CUBE_KERNELS(nearestQuadPairCube, TEXEL_NEAREST_QUAD_PAIR_CUBE)
 #undef TEXEL_TRILINEAR_QUAD_CUBE
 #undef TEXEL_CUBE_FOOTPRINTS
 #undef TEXEL_TRILINEAR_FILTER_AND_BLEND
+#undef TEXEL_FILTER_Q15_SUMS
 #undef TEXEL_TRILINEAR_Q15_TEXELS
 #undef TEXEL_BORDER_SELECT
 #undef TEXEL_GATHER_TEXEL_PAIRS
