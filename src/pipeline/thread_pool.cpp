@@ -4,7 +4,8 @@ namespace texel {
 
 ThreadPool::ThreadPool(int threads) {
   if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
-  for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { workerLoop(); });
+  shares_ = std::make_unique<Share[]>(size_t(threads));
+  for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
 }
 
 ThreadPool::~ThreadPool() {
@@ -16,21 +17,38 @@ ThreadPool::~ThreadPool() {
   for (std::thread& t : workers_) t.join();
 }
 
-void ThreadPool::runIndices() {
-  for (;;) {
-    const size_t i = next_.fetch_add(1, std::memory_order_relaxed);
-    if (i >= count_) return;
-    try {
-      (*job_)(i);
-    } catch (...) {
-      std::lock_guard lock(mutex_);
-      if (!error_) error_ = std::current_exception();
-      next_.store(count_, std::memory_order_relaxed);
+void ThreadPool::run(size_t i) {
+  try {
+    (*job_)(i);
+  } catch (...) {
+    std::lock_guard lock(mutex_);
+    if (!error_) error_ = std::current_exception();
+    failed_.store(true, std::memory_order_relaxed);
+  }
+}
+
+void ThreadPool::runIndices(int self) {
+  if (schedule_ == Schedule::Shared) {
+    while (!failed_.load(std::memory_order_relaxed)) {
+      const size_t i = next_.fetch_add(1, std::memory_order_relaxed);
+      if (i >= count_) return;
+      run(i);
+    }
+    return;
+  }
+  // ByThread: this thread's own share, then each other share's leftovers in turn.
+  const int threads = size();
+  for (int k = 0; k < threads; ++k) {
+    Share& share = shares_[size_t((self + k) % threads)];
+    while (!failed_.load(std::memory_order_relaxed)) {
+      const size_t i = share.next.fetch_add(1, std::memory_order_relaxed);
+      if (i >= share.end) break;
+      run(i);
     }
   }
 }
 
-void ThreadPool::workerLoop() {
+void ThreadPool::workerLoop(int self) {
   size_t seen = 0;
   for (;;) {
     {
@@ -39,7 +57,7 @@ void ThreadPool::workerLoop() {
       if (stop_) return;
       seen = generation_;
     }
-    runIndices();
+    runIndices(self);
     {
       std::lock_guard lock(mutex_);
       if (--busy_ == 0) done_.notify_all();
@@ -47,7 +65,7 @@ void ThreadPool::workerLoop() {
   }
 }
 
-void ThreadPool::parallelFor(size_t count, const std::function<void(size_t)>& fn) {
+void ThreadPool::parallelFor(size_t count, const std::function<void(size_t)>& fn, Schedule schedule) {
   if (count == 0) return;
   if (workers_.empty() || count == 1) {
     for (size_t i = 0; i < count; ++i) fn(i);
@@ -57,13 +75,20 @@ void ThreadPool::parallelFor(size_t count, const std::function<void(size_t)>& fn
     std::lock_guard lock(mutex_);
     job_ = &fn;
     count_ = count;
+    schedule_ = schedule;
     next_.store(0, std::memory_order_relaxed);
+    const size_t threads = size_t(size());
+    for (size_t k = 0; k < threads; ++k) {  // share k: [count k / threads, count (k + 1) / threads)
+      shares_[k].next.store(count * k / threads, std::memory_order_relaxed);
+      shares_[k].end = count * (k + 1) / threads;
+    }
+    failed_.store(false, std::memory_order_relaxed);
     error_ = nullptr;
     busy_ = int(workers_.size());  // every worker takes part in every generation
     ++generation_;
   }
   wake_.notify_all();
-  runIndices();
+  runIndices(0);
   std::exception_ptr error;
   {
     std::unique_lock lock(mutex_);

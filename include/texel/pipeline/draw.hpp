@@ -192,7 +192,7 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
       if constexpr (N > 0) std::memcpy(out + detail::kVaryingsOffset, &varyings, sizeof(V));
       if (triangles) windowed[i] = vp.windowCoords(out, planes.outcode(out));
     }
-  });
+  }, Schedule::ByThread);  // each core's vertices, then its triangles of them (thread_pool.hpp)
   auto slotOf = [&](size_t i) { return (indexed ? call.indices[i] : call.first + i) - lo; };
   auto vertexAt = [&](size_t i) -> const float* { return &shaded[slotOf(i) * S]; };
 
@@ -362,7 +362,7 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
           bins[size_t(ty) * size_t(tilesX) + size_t(tx)].push_back(uint32_t(c << 16 | i));
       if (estimate) raster::addCoverage(t, tilesX, rx0, ry0, rx1, ry1, chunkCoverage[c]);
     }
-  });
+  }, Schedule::ByThread);
   if (store.empty()) return;
 
   // --- Rasterization: a tile per task; within a tile, triangles in submission order. ---

@@ -3,17 +3,33 @@
 // parallelFor hands out indices one at a time; which thread runs an index never changes the
 // result, because a tile is written by exactly one thread and its triangles are processed in
 // submission order.
+//
+// Where one loop's indices write what the next loop's same indices read (a draw's vertex
+// stage, then its primitive assembly), Schedule::ByThread keeps that data on one core: each
+// thread starts on a contiguous share of the indices, the same share for the same count on
+// every call, and only once its own share is done takes what is left of the others'. Handed
+// out one at a time instead, half of a core's writes land on lines that the other core
+// wrote or read last; where the cores share no cache (the 2-core development VM at times),
+// the vertex stage of `cubes` (153,600 vertices) then took as long on two threads as on one
+// (2.3 against 2.5 ms; 1.4 ms by thread).
 #pragma once
 
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
 
 namespace texel {
+
+// How parallelFor shares out its indices (see the file comment).
+enum class Schedule {
+  Shared,    // one at a time, to whichever thread asks next: the tiles, whose costs differ
+  ByThread,  // thread k's contiguous share first, then the others' leftovers
+};
 
 class ThreadPool {
  public:
@@ -25,13 +41,20 @@ class ThreadPool {
 
   int size() const { return int(workers_.size()) + 1; }  // the calling thread works too
 
-  // Calls fn(i) for every i in [0, count), spread over the threads; returns when all are done.
-  // The first exception thrown by fn is rethrown here.
-  void parallelFor(size_t count, const std::function<void(size_t)>& fn);
+  // Calls fn(i) for every i in [0, count), spread over the threads as `schedule` says;
+  // returns when all are done. The first exception thrown by fn is rethrown here.
+  void parallelFor(size_t count, const std::function<void(size_t)>& fn, Schedule schedule = Schedule::Shared);
 
  private:
-  void workerLoop();
-  void runIndices();
+  // Share k of a ByThread loop: indices [next, end), next taken by fetch_add. On a cache line
+  // of its own, so that the threads' counters do not share one.
+  struct alignas(64) Share {
+    std::atomic<size_t> next{0};
+    size_t end = 0;
+  };
+  void workerLoop(int self);
+  void runIndices(int self);
+  void run(size_t i);
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
@@ -39,6 +62,9 @@ class ThreadPool {
   const std::function<void(size_t)>* job_ = nullptr;
   size_t count_ = 0;
   std::atomic<size_t> next_{0};
+  Schedule schedule_ = Schedule::Shared;
+  std::unique_ptr<Share[]> shares_;  // size() of them, the calling thread's first
+  std::atomic<bool> failed_{false};
   size_t generation_ = 0;
   int busy_ = 0;
   bool stop_ = false;

@@ -13,6 +13,10 @@
 // multiple of 128 bytes, those fields fall in a quarter of the L1 cache's sets or fewer:
 // Triangle<11> (the bump scene's, 256 bytes) took 4% longer than with 16 bytes of padding. A
 // record of such a size is padded by 16 bytes.
+//
+// A chunk's slice is written by the thread that sets the chunk up, the same thread from draw
+// to draw for the same draw (Schedule::ByThread, thread_pool.hpp), and each record's lines are
+// asked for a few records ahead of its write (Chunk::prefetchForWrite).
 #pragma once
 
 #include <cstddef>
@@ -57,6 +61,7 @@ class TriangleStore {
         }
         spill_.push_back(Slot{t});
       } else {
+        if (count_ + kPrefetchAhead < capacity_) prefetchForWrite(slice_ + count_ + kPrefetchAhead);
         ::new (static_cast<void*>(slice_ + count_)) Slot{t};
       }
       ++count_;
@@ -68,6 +73,20 @@ class TriangleStore {
 
    private:
     friend class TriangleStore;
+    // The slot kPrefetchAhead records on, asked for ahead of its write. The raster passes of
+    // the last draw read the block on every thread, so most of its lines are in the other
+    // cores' caches; a store to such a line waits for the line to be fetched and the other
+    // copies dropped. With the lines asked for three records ahead, the set-up of `cubes`
+    // (76,800 triangles, 640x480) on two threads of the development VM took 1.2 ms a frame
+    // rather than 1.9 (2.7 on one thread either way), at a time when the VM's two cores did
+    // not share a cache (docs/performance.md, round 15).
+    static constexpr size_t kPrefetchAhead = 3;
+    static void prefetchForWrite(const Slot* slot) {
+      const char* bytes = reinterpret_cast<const char*>(slot);
+      for (size_t b = 0; b < sizeof(Slot); b += 64) __builtin_prefetch(bytes + b, 1);
+      __builtin_prefetch(bytes + sizeof(Slot) - 1, 1);  // the last line, where the slot starts mid-line
+    }
+
     Slot* slots() { return spilled_ ? spill_.data() : slice_; }
     const Slot* slots() const { return spilled_ ? spill_.data() : slice_; }
 
