@@ -206,9 +206,11 @@ TEST(QuadShaders, BlinnBumpMatchesItsPerLaneForm) {
       u.height = &height;
       u.texelStep = 1.0f / float(height.width());
       u.eye = vec3(1.2f, 0.9f, 2.6f);
+      u.shininess = &height == &heights[1] ? 7.5f : 48.0f;  // a power that is not whole: std::pow lane by lane
       for (const SamplerState& s : samplers()) {
         u.sampler = s;
-        const std::string name = std::string(simd::name(level)) + ", height map " + std::to_string(height.width()) +
+        const std::string name = std::string(simd::name(level)) + ", shininess " + std::to_string(u.shininess) +
+                                 ", height map " + std::to_string(height.width()) +
                                  "x" + std::to_string(height.height()) + " format " +
                                  std::to_string(int(height.format())) + ", wrap " + std::to_string(int(s.wrapS)) +
                                  ", min filter " + std::to_string(int(s.minFilter));

@@ -7,9 +7,11 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 
 #include "texel/pipeline/fragment.hpp"
 #include "texel/pipeline/vertex_array.hpp"
+#include "texel/shading/blinn_bump_pair.hpp"
 #include "texel/shading/specular_pow.hpp"
 #include "texel/texture/sample.hpp"
 
@@ -59,8 +61,9 @@ struct BlinnBump {
     litColor(u, q, t.diff, specularPow(t.nh, u.shininess, q.lanes), color);
   }
   // The pair form: both quads' six lookups in two batches (uv and uv + (D, 0) of both, then
-  // uv + (0, D) of both), then each quad's light, the two independent chains side by side
-  // (the specular powers in one loop).
+  // uv + (0, D) of both), then the light: both quads' eight lanes at once on AVX2
+  // (blinn_bump_pair.hpp), else each quad's terms, the two independent chains side by side,
+  // the specular powers in one loop and each quad's colours.
   static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
     vec2 at[24];  // uv of quad 0 and 1, uv + (D, 0) of both, uv + (0, D) of both
     p.quad[0].inLanes(&Varyings::uv, at);
@@ -74,6 +77,21 @@ struct BlinnBump {
     }
     textureQuads(*u.height, u.sampler, at, 4, 0.0f, heights, lanes | lanes << 8);
     textureQuads(*u.height, u.sampler, at + 16, 2, 0.0f, heights + 16, lanes);
+    const BlinnBumpPairInputs in{{reinterpret_cast<const float*>(p.quad[0].varyingLanes),
+                                  reinterpret_cast<const float*>(p.quad[1].varyingLanes)},
+                                 int(offsetof(Varyings, posW) / sizeof(float)),
+                                 int(offsetof(Varyings, normalW) / sizeof(float)),
+                                 int(offsetof(Varyings, tangentW) / sizeof(float)),
+                                 heights,
+                                 u.light,
+                                 u.eye,
+                                 u.strength,
+                                 u.baseColor,
+                                 u.ambient,
+                                 u.diffuse,
+                                 u.specular,
+                                 u.shininess};
+    if (blinnBumpLitPair(in, lanes, color)) return;  // both quads' eight lanes at once (AVX2)
     const QuadTerms t[2] = {litTerms(u, p.quad[0], heights, heights + 8, heights + 16),
                             litTerms(u, p.quad[1], heights + 4, heights + 12, heights + 20)};
     const std::array<Lanes4, 2> spec = specularPow(std::array<Lanes4, 2>{t[0].nh, t[1].nh}, u.shininess, lanes);

@@ -1,0 +1,34 @@
+// texel/shading/blinn_bump_pair.hpp — the lighting terms of Blinn's bump mapping (bump.hpp)
+// for a quad pair's eight lanes in one pass of 256-bit registers, where the CPU has AVX2 and
+// the SIMD level allows it (pipeline/simd.hpp).
+//
+// BlinnBump's pair form otherwise computes them on each quad's four SSE lanes in turn: six
+// normalizations a quad, each a square root and a division, which were the largest part of
+// the `bump` scene's frame (30 % after round 13, docs/performance.md). Eight lanes to a
+// register halve those instructions. Each lane's operations are BlinnBump::litTerms's, in its
+// order (lane_vec.hpp's dot, cross and normalize), with no multiply-add fused, so every lane
+// gets litTerms's bits.
+#pragma once
+
+#include "texel/math.hpp"
+
+namespace texel::shaders {
+
+// A quad pair's inputs: pair lane 4 q + l is lane l of quad q.
+struct BlinnBumpPairInputs {
+  const float* varyings[2];        // quad q's varyings across its lanes: float k of lane l at [4 k + l]
+  int posW, normalW, tangentW;     // each vec3's first float in the varyings
+  const vec4* heights;             // red channels: d(uv) of the eight lanes, then d(uv + (D, 0)), d(uv + (0, D))
+  vec3 light, eye;                 // world space
+  float strength;                  // k
+  vec3 baseColor;
+  float ambient, diffuse, specular, shininess;
+};
+
+// BlinnBump's colour of each pair lane in `lanes` (bit 4 q + l) into color: its terms
+// max(N'.L, 0) and max(N'.H, 0) (litTerms), the specular power (specularPow) and the clamped
+// colour (litColor). Returns false, writing nothing, where the active SIMD level is below
+// AVX2 (the caller then takes the four-lane functions).
+bool blinnBumpLitPair(const BlinnBumpPairInputs& in, unsigned lanes, vec4 color[8]);
+
+}  // namespace texel::shaders

@@ -1,0 +1,144 @@
+// Blinn bump's lighting on eight lanes (blinn_bump_pair.hpp): BlinnBump::litTerms's,
+// specularPow's and litColor's arithmetic on __m256 registers, compiled for AVX2 by target attribute (the file itself for
+// the baseline x86-64) and with -ffp-contract=off, like the texture kernels.
+#include "texel/shading/blinn_bump_pair.hpp"
+
+#include <cmath>
+
+#include "texel/pipeline/simd.hpp"
+#include "texel/shading/specular_pow.hpp"
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
+namespace texel::shaders {
+
+#if defined(__x86_64__)
+
+#define TEXEL_AVX2 __attribute__((target("avx2")))
+
+namespace {
+
+// glm's vec3 on eight lanes, each operation lane_vec.hpp's.
+struct Vec3x8 {
+  __m256 x, y, z;
+};
+
+[[gnu::always_inline]] TEXEL_AVX2 inline __m256 splat8(float v) { return _mm256_set1_ps(v); }
+[[gnu::always_inline]] TEXEL_AVX2 inline Vec3x8 splat8(vec3 v) { return {splat8(v.x), splat8(v.y), splat8(v.z)}; }
+[[gnu::always_inline]] TEXEL_AVX2 inline Vec3x8 add(const Vec3x8& a, const Vec3x8& b) {
+  return {_mm256_add_ps(a.x, b.x), _mm256_add_ps(a.y, b.y), _mm256_add_ps(a.z, b.z)};
+}
+[[gnu::always_inline]] TEXEL_AVX2 inline Vec3x8 sub(const Vec3x8& a, const Vec3x8& b) {
+  return {_mm256_sub_ps(a.x, b.x), _mm256_sub_ps(a.y, b.y), _mm256_sub_ps(a.z, b.z)};
+}
+[[gnu::always_inline]] TEXEL_AVX2 inline Vec3x8 scale(const Vec3x8& a, __m256 s) {
+  return {_mm256_mul_ps(a.x, s), _mm256_mul_ps(a.y, s), _mm256_mul_ps(a.z, s)};
+}
+// (ax bx + ay by) + az bz
+[[gnu::always_inline]] TEXEL_AVX2 inline __m256 dot(const Vec3x8& a, const Vec3x8& b) {
+  return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(a.x, b.x), _mm256_mul_ps(a.y, b.y)), _mm256_mul_ps(a.z, b.z));
+}
+// (ay bz - by az, az bx - bz ax, ax by - bx ay)
+[[gnu::always_inline]] TEXEL_AVX2 inline Vec3x8 cross(const Vec3x8& a, const Vec3x8& b) {
+  return {_mm256_sub_ps(_mm256_mul_ps(a.y, b.z), _mm256_mul_ps(b.y, a.z)),
+          _mm256_sub_ps(_mm256_mul_ps(a.z, b.x), _mm256_mul_ps(b.z, a.x)),
+          _mm256_sub_ps(_mm256_mul_ps(a.x, b.y), _mm256_mul_ps(b.x, a.y))};
+}
+// v * (1 / sqrt(dot(v, v)))
+[[gnu::always_inline]] TEXEL_AVX2 inline Vec3x8 normalize(const Vec3x8& v) {
+  return scale(v, _mm256_div_ps(splat8(1.0f), _mm256_sqrt_ps(dot(v, v))));
+}
+// raster::maxOf: (a < b) ? b : a
+[[gnu::always_inline]] TEXEL_AVX2 inline __m256 maxOf(__m256 a, __m256 b) {
+  return _mm256_blendv_ps(a, b, _mm256_cmp_ps(a, b, _CMP_LT_OQ));
+}
+
+// Float k of the varyings on the eight lanes: quad 0's four, then quad 1's.
+[[gnu::always_inline]] TEXEL_AVX2 inline __m256 varying8(const float* const varyings[2], int k) {
+  return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(varyings[0] + 4 * k)),
+                              _mm_loadu_ps(varyings[1] + 4 * k), 1);
+}
+[[gnu::always_inline]] TEXEL_AVX2 inline Vec3x8 vec3x8(const float* const varyings[2], int k) {
+  return {varying8(varyings, k), varying8(varyings, k + 1), varying8(varyings, k + 2)};
+}
+// The red channels of eight heights.
+[[gnu::always_inline]] TEXEL_AVX2 inline __m256 red8(const vec4* h) {
+  return _mm256_setr_ps(h[0].r, h[1].r, h[2].r, h[3].r, h[4].r, h[5].r, h[6].r, h[7].r);
+}
+
+// specularPow's binary exponentiation on eight lanes (specular_pow.hpp's powWhole): the
+// squares x, x^2, x^4, ... multiplied together for e's set bits, lowest first.
+[[gnu::always_inline]] TEXEL_AVX2 inline __m256 powWhole8(__m256 x, unsigned e) {
+  __m256 square = x, result = x;
+  bool started = false;
+  for (;;) {
+    if (e & 1u) {
+      result = started ? _mm256_mul_ps(result, square) : square;
+      started = true;
+    }
+    e >>= 1;
+    if (e == 0) return result;
+    square = _mm256_mul_ps(square, square);
+  }
+}
+
+// One channel of litColor: min(base light + s, 1), raster::minOf's (b < a) ? b : a.
+[[gnu::always_inline]] TEXEL_AVX2 inline __m256 litChannel(float base, __m256 light, __m256 s) {
+  const __m256 c = _mm256_add_ps(_mm256_mul_ps(splat8(base), light), s), one = splat8(1.0f);
+  return _mm256_blendv_ps(c, one, _mm256_cmp_ps(one, c, _CMP_LT_OQ));
+}
+
+TEXEL_AVX2 void litAvx2(const BlinnBumpPairInputs& in, unsigned lanes, vec4 color[8]) {
+  // litTerms: the perturbed normal N' and the terms.
+  const __m256 r0 = red8(in.heights), du = _mm256_sub_ps(red8(in.heights + 8), r0),
+               dv = _mm256_sub_ps(red8(in.heights + 16), r0), zero = _mm256_setzero_ps(), one = splat8(1.0f);
+  const Vec3x8 N = normalize(vec3x8(in.varyings, in.normalW)), t = vec3x8(in.varyings, in.tangentW);
+  const Vec3x8 T = normalize(sub(t, scale(N, dot(N, t))));  // Gram-Schmidt
+  const Vec3x8 Np = normalize(sub(N, scale(add(scale(T, du), scale(cross(T, N), dv)), splat8(in.strength))));
+  const Vec3x8 P = vec3x8(in.varyings, in.posW);
+  const Vec3x8 L = normalize(sub(splat8(in.light), P)), V = normalize(sub(splat8(in.eye), P));
+  const __m256 diff = maxOf(dot(Np, L), zero), nh = maxOf(dot(Np, normalize(add(L, V))), zero);
+  // specularPow: whole exponents on the eight lanes, any other by std::pow lane by lane.
+  __m256 spec;
+  if (isWholePowExponent(in.shininess)) {
+    spec = powWhole8(nh, unsigned(in.shininess));
+  } else {
+    alignas(32) float x[8];
+    _mm256_store_ps(x, nh);
+    for (int l = 0; l < 8; ++l) x[l] = lanes & (1u << l) ? std::pow(x[l], in.shininess) : 0.0f;
+    spec = _mm256_load_ps(x);
+  }
+  // litColor: min(baseColor (ambient + diffuse diff) + specular spec, 1).
+  const __m256 s = _mm256_mul_ps(spec, splat8(in.specular));
+  const __m256 light = _mm256_add_ps(splat8(in.ambient), _mm256_mul_ps(splat8(in.diffuse), diff));
+  const __m256 r = litChannel(in.baseColor.x, light, s), g = litChannel(in.baseColor.y, light, s),
+               b = litChannel(in.baseColor.z, light, s);
+  // Each lane's (r, g, b, 1): a 4x4 transpose in each 128-bit half (lanes l and 4 + l).
+  const __m256 rg0 = _mm256_unpacklo_ps(r, g), rg1 = _mm256_unpackhi_ps(r, g);    // r0 g0 r1 g1 | r2 g2 r3 g3
+  const __m256 ba0 = _mm256_unpacklo_ps(b, one), ba1 = _mm256_unpackhi_ps(b, one);  // b0 1 b1 1 | b2 1 b3 1
+  const __m256 c0 = _mm256_shuffle_ps(rg0, ba0, _MM_SHUFFLE(1, 0, 1, 0)), c1 = _mm256_shuffle_ps(rg0, ba0, _MM_SHUFFLE(3, 2, 3, 2));
+  const __m256 c2 = _mm256_shuffle_ps(rg1, ba1, _MM_SHUFFLE(1, 0, 1, 0)), c3 = _mm256_shuffle_ps(rg1, ba1, _MM_SHUFFLE(3, 2, 3, 2));
+  const __m256 rows[4] = {c0, c1, c2, c3};  // rows[k]: lane k in the low half, lane 4 + k in the high
+  for (int k = 0; k < 4; ++k) {
+    if (lanes & (1u << k)) _mm_storeu_ps(&color[k].x, _mm256_castps256_ps128(rows[k]));
+    if (lanes & (1u << (4 + k))) _mm_storeu_ps(&color[4 + k].x, _mm256_extractf128_ps(rows[k], 1));
+  }
+}
+
+}  // namespace
+
+bool blinnBumpLitPair(const BlinnBumpPairInputs& in, unsigned lanes, vec4 color[8]) {
+  if (simd::active() < simd::Level::AVX2) return false;
+  litAvx2(in, lanes, color);
+  return true;
+}
+
+#else
+
+bool blinnBumpLitPair(const BlinnBumpPairInputs&, unsigned, vec4[8]) { return false; }
+
+#endif
+
+}  // namespace texel::shaders
