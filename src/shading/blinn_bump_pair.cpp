@@ -1,6 +1,7 @@
 // Blinn bump's lighting on eight lanes (blinn_bump_pair.hpp): BlinnBump::litTerms's,
-// specularPow's and litColor's arithmetic on __m256 registers, compiled for AVX2 by target attribute (the file itself for
-// the baseline x86-64) and with -ffp-contract=off, like the texture kernels.
+// specularPow's and litColor's arithmetic on __m256 registers (lane_vec8.hpp), compiled for
+// AVX2 by target attribute (the file itself for the baseline x86-64) and with
+// -ffp-contract=off, like the texture kernels.
 #include "texel/shading/blinn_bump_pair.hpp"
 
 #include <cmath>
@@ -8,61 +9,16 @@
 #include "texel/pipeline/simd.hpp"
 #include "texel/shading/specular_pow.hpp"
 
-#if defined(__x86_64__)
-#include <immintrin.h>
-#endif
+#include "lane_vec8.hpp"
 
 namespace texel::shaders {
 
 #if defined(__x86_64__)
 
-#define TEXEL_AVX2 __attribute__((target("avx2")))
-
 namespace {
 
-// glm's vec3 on eight lanes, each operation lane_vec.hpp's.
-struct Vec3x8 {
-  __m256 x, y, z;
-};
+using namespace lanes8;
 
-[[gnu::always_inline]] TEXEL_AVX2 inline __m256 splat8(float v) { return _mm256_set1_ps(v); }
-[[gnu::always_inline]] TEXEL_AVX2 inline Vec3x8 splat8(vec3 v) { return {splat8(v.x), splat8(v.y), splat8(v.z)}; }
-[[gnu::always_inline]] TEXEL_AVX2 inline Vec3x8 add(const Vec3x8& a, const Vec3x8& b) {
-  return {_mm256_add_ps(a.x, b.x), _mm256_add_ps(a.y, b.y), _mm256_add_ps(a.z, b.z)};
-}
-[[gnu::always_inline]] TEXEL_AVX2 inline Vec3x8 sub(const Vec3x8& a, const Vec3x8& b) {
-  return {_mm256_sub_ps(a.x, b.x), _mm256_sub_ps(a.y, b.y), _mm256_sub_ps(a.z, b.z)};
-}
-[[gnu::always_inline]] TEXEL_AVX2 inline Vec3x8 scale(const Vec3x8& a, __m256 s) {
-  return {_mm256_mul_ps(a.x, s), _mm256_mul_ps(a.y, s), _mm256_mul_ps(a.z, s)};
-}
-// (ax bx + ay by) + az bz
-[[gnu::always_inline]] TEXEL_AVX2 inline __m256 dot(const Vec3x8& a, const Vec3x8& b) {
-  return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(a.x, b.x), _mm256_mul_ps(a.y, b.y)), _mm256_mul_ps(a.z, b.z));
-}
-// (ay bz - by az, az bx - bz ax, ax by - bx ay)
-[[gnu::always_inline]] TEXEL_AVX2 inline Vec3x8 cross(const Vec3x8& a, const Vec3x8& b) {
-  return {_mm256_sub_ps(_mm256_mul_ps(a.y, b.z), _mm256_mul_ps(b.y, a.z)),
-          _mm256_sub_ps(_mm256_mul_ps(a.z, b.x), _mm256_mul_ps(b.z, a.x)),
-          _mm256_sub_ps(_mm256_mul_ps(a.x, b.y), _mm256_mul_ps(b.x, a.y))};
-}
-// v * (1 / sqrt(dot(v, v)))
-[[gnu::always_inline]] TEXEL_AVX2 inline Vec3x8 normalize(const Vec3x8& v) {
-  return scale(v, _mm256_div_ps(splat8(1.0f), _mm256_sqrt_ps(dot(v, v))));
-}
-// raster::maxOf: (a < b) ? b : a
-[[gnu::always_inline]] TEXEL_AVX2 inline __m256 maxOf(__m256 a, __m256 b) {
-  return _mm256_blendv_ps(a, b, _mm256_cmp_ps(a, b, _CMP_LT_OQ));
-}
-
-// Float k of the varyings on the eight lanes: quad 0's four, then quad 1's.
-[[gnu::always_inline]] TEXEL_AVX2 inline __m256 varying8(const float* const varyings[2], int k) {
-  return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(varyings[0] + 4 * k)),
-                              _mm_loadu_ps(varyings[1] + 4 * k), 1);
-}
-[[gnu::always_inline]] TEXEL_AVX2 inline Vec3x8 vec3x8(const float* const varyings[2], int k) {
-  return {varying8(varyings, k), varying8(varyings, k + 1), varying8(varyings, k + 2)};
-}
 // The red channels of eight heights.
 [[gnu::always_inline]] TEXEL_AVX2 inline __m256 red8(const vec4* h) {
   return _mm256_setr_ps(h[0].r, h[1].r, h[2].r, h[3].r, h[4].r, h[5].r, h[6].r, h[7].r);
@@ -84,10 +40,9 @@ struct Vec3x8 {
   }
 }
 
-// One channel of litColor: min(base light + s, 1), raster::minOf's (b < a) ? b : a.
+// One channel of litColor: min(base light + s, 1).
 [[gnu::always_inline]] TEXEL_AVX2 inline __m256 litChannel(float base, __m256 light, __m256 s) {
-  const __m256 c = _mm256_add_ps(_mm256_mul_ps(splat8(base), light), s), one = splat8(1.0f);
-  return _mm256_blendv_ps(c, one, _mm256_cmp_ps(one, c, _CMP_LT_OQ));
+  return minOf(_mm256_add_ps(_mm256_mul_ps(splat8(base), light), s), splat8(1.0f));
 }
 
 TEXEL_AVX2 void litAvx2(const BlinnBumpPairInputs& in, unsigned lanes, vec4 color[8]) {
