@@ -13,6 +13,7 @@ struct QuadOnly {
   using Uniforms = typename S::Uniforms;
   using Varyings = typename S::Varyings;
   static constexpr bool hiddenSurfaceRemoval = HiddenSurfaceRemovable<S>;
+  static constexpr bool varyingsAcrossLanes = raster::ReadsVaryingsAcrossLanes<S>;
   static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return S::vertex(u, in, gl); }
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return S::fragment(u, f); }
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 c[4]) { S::fragmentQuad(u, q, c); }

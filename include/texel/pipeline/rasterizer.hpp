@@ -281,6 +281,14 @@ concept HasQuadPairForm = HasQuadForm<Shader> && requires(const typename Shader:
   Shader::fragmentQuadPair(u, p, colors);
 };
 
+// Whether a shader's quad and pair forms read the varyings only across the lanes
+// (QuadFragment::inQuad, inLanes), never a lane's struct (in, dFdx, dFdy): it says so with
+//   static constexpr bool varyingsAcrossLanes = true;
+// and prepareQuad then leaves the structs unwritten (transposing Blinn bump's 11 floats into
+// them was some 5 % of the `bump` scene).
+template <class Shader>
+concept ReadsVaryingsAcrossLanes = HasQuadForm<Shader> && requires { requires bool(Shader::varyingsAcrossLanes); };
+
 // A quad interpolated and depth-tested, ready to shade: its lanes' varyings (each lane's
 // struct, and each float across the lanes for the quad form), depth and 1/w, and the lanes
 // that run.
@@ -332,6 +340,10 @@ bool prepareQuad(const LanePlanes<N>& planes, const DrawState& st, const PixelTa
       const bool smooth = q == Qualifier::Smooth && perspective;
       return planes.a0[k] + (smooth ? b1 : l1) * planes.d1[k] + (smooth ? b2 : l2) * planes.d2[k];
     };
+    if constexpr (ReadsVaryingsAcrossLanes<Shader>) {  // no lane's struct is read: none is written
+      for (int k = 0; k < N; ++k) p.varyingLanes[k] = varying(k);
+      return true;
+    }
     unsigned char* lanesOut[4] = {reinterpret_cast<unsigned char*>(&p.quad[0]), reinterpret_cast<unsigned char*>(&p.quad[1]),
                                   reinterpret_cast<unsigned char*>(&p.quad[2]), reinterpret_cast<unsigned char*>(&p.quad[3])};
     int k = 0;

@@ -38,6 +38,7 @@ struct BlinnBump {
     return {vec3(in[0]), vec3(in[1]), vec3(in[2]), vec2(in[3])};
   }
   static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
+  static constexpr bool varyingsAcrossLanes = true;    // the quad and pair forms: inQuad and inLanes only
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     const float D = u.texelStep;
     const float h0 = texture(*u.height, u.sampler, f, &Varyings::uv).r;

@@ -32,6 +32,7 @@ struct ReflectionMap {
     return u.invViewRotation * reflect(I, N);  // I - 2 dot(N, I) N
   }
   static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
+  static constexpr bool varyingsAcrossLanes = true;    // the quad and pair forms: inQuad only
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     const vec4 c = texture(*u.environment, u.sampler, f, [&](const Varyings& v) { return reflectedWorld(u, v); });
     return vec4(vec3(c), 1.0f);
