@@ -18,6 +18,8 @@
 //     static void fragmentQuad(const Uniforms&, QuadFragment<Varyings>& q, vec4 color[4]);
 //     // optional: never discards, no side effects, so hidden fragments may go unshaded
 //     static constexpr bool hiddenSurfaceRemoval = true;
+//     // optional: the quad forms read the varyings only across the lanes (rasterizer.hpp)
+//     static constexpr bool varyingsAcrossLanes = true;
 //   };
 // draw<MyShader>(...) instantiates the pipeline for it, so its functions are inlined into
 // the vertex loop and the raster loop: no virtual call, no std::function per pixel. When the
