@@ -70,6 +70,7 @@ struct TexturedUV {  // gl_Position = uMVP * vec4(aPos, 1); oColor = texture(uTe
     return {vec2(in[1])};
   }
   static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
+  static constexpr bool varyingsAcrossLanes = true;    // the quad and pair forms: inLanes only
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     return texture(*u.tex, u.sampler, f, &Varyings::uv);
   }
@@ -122,19 +123,24 @@ struct ShadedTexture {  // oColor = vec4(texture(uTex, vUV).rgb * vShade, 1)
     gl.position = u.mvp * vec4(vec3(in[0]), 1.0f);
     return {vec2(in[1]), in[2].x};
   }
-  static vec4 shade(vec4 texel, const Varyings& v) { return vec4(vec3(texel) * v.shade, 1.0f); }
+  static vec4 shade(vec4 texel, float shade) { return vec4(vec3(texel) * shade, 1.0f); }
   static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
+  static constexpr bool varyingsAcrossLanes = true;    // the quad and pair forms: inLanes and inQuad only
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
-    return shade(texture(*u.tex, u.sampler, f, &Varyings::uv), f.in());
+    return shade(texture(*u.tex, u.sampler, f, &Varyings::uv), f.in().shade);
   }
-  // The quad form (QuadFragment) and the pair form (QuadPair): the same code on 4 or 8 lanes.
-  template <class Quads>
-  static void shadeLanes(const Uniforms& u, Quads& q, vec4* color) {
+  // The quad form (QuadFragment) and the pair form (QuadPair, lane l being lane l % 4 of quad
+  // l / 4): the same code on 4 or 8 lanes.
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
     texture(*u.tex, u.sampler, q, &Varyings::uv, color);
-    q.forEachLane([&](int l) { color[l] = shade(color[l], q.in(l)); });
+    const Lanes4 s = q.inQuad(&Varyings::shade);
+    q.forEachLane([&](int l) { color[l] = shade(color[l], s[l]); });
   }
-  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) { shadeLanes(u, q, color); }
-  static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) { shadeLanes(u, p, color); }
+  static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
+    texture(*u.tex, u.sampler, p, &Varyings::uv, color);
+    const Lanes4 s[2] = {p.quad[0].inQuad(&Varyings::shade), p.quad[1].inQuad(&Varyings::shade)};
+    p.forEachLane([&](int l) { color[l] = shade(color[l], s[l >> 2][l & 3]); });
+  }
 };
 
 class CubesScene : public BenchScene {

@@ -285,7 +285,7 @@ concept HasQuadPairForm = HasQuadForm<Shader> && requires(const typename Shader:
 // (QuadFragment::inQuad, inLanes), never a lane's struct (in, dFdx, dFdy): it says so with
 //   static constexpr bool varyingsAcrossLanes = true;
 // and prepareQuad then leaves the structs unwritten (transposing Blinn bump's 11 floats into
-// them was some 5 % of the `bump` scene).
+// them was some 4 % of the `bump` scene; the bench scenes' shaders all say so).
 template <class Shader>
 concept ReadsVaryingsAcrossLanes = HasQuadForm<Shader> && requires { requires bool(Shader::varyingsAcrossLanes); };
 

@@ -199,9 +199,11 @@ void texture(const Tex& tex, const SamplerState& s, const QuadFragment<V>& q, Fn
 }
 // The same with the coordinate a varying: texture(tex, sampler, q, &Varyings::uv, out).
 // A 2D texture's vec2 varying is read across the lanes (QuadFragment::inLanes), stored as
-// the quad kernels load it, 16 bytes at a time (a pair's lookup loads its coordinates 8 bytes
-// at a time, and takes them from each lane's struct: a load at an offset into a larger store
-// was measured slower on `plane`).
+// the quad kernels load it, 16 bytes at a time; a pair's too, each quad's, so that a shader
+// whose forms read nothing else needs no lane structs (varyingsAcrossLanes, rasterizer.hpp).
+// (Taken from the structs while prepareQuad still wrote them, a pair's coordinates were
+// faster on `plane`; without the structs written, reading them across the lanes is 1 % faster
+// with trilinear filtering, 3 % with GL_NEAREST.)
 template <class Tex, class V, class C>
 void texture(const Tex& tex, const SamplerState& s, const QuadFragment<V>& q, C V::*coord, vec4 out[4],
              float bias = 0.0f) {
@@ -234,7 +236,14 @@ void texture(const Tex& tex, const SamplerState& s, const QuadPair<V>& p, Fn&& c
 template <class Tex, class V, class C>
 void texture(const Tex& tex, const SamplerState& s, const QuadPair<V>& p, C V::*coord, vec4 out[8],
              float bias = 0.0f) {
-  texture(tex, s, p, [coord](const V& v) { return v.*coord; }, out, bias);
+  if constexpr (std::is_same_v<Tex, Texture2D> && std::is_same_v<C, vec2>) {
+    vec2 c[8];
+    p.quad[0].inLanes(coord, c);
+    p.quad[1].inLanes(coord, c + 4);
+    textureQuadPair(tex, s, c, bias, out, p.lanes());
+  } else {
+    texture(tex, s, p, [coord](const V& v) { return v.*coord; }, out, bias);
+  }
 }
 // textureQueryLod in a fragment shader.
 template <class V>
