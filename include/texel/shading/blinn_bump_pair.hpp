@@ -1,13 +1,14 @@
-// texel/shading/blinn_bump_pair.hpp — the lighting terms of Blinn's bump mapping (bump.hpp)
-// for a quad pair's eight lanes in one pass of 256-bit registers, where the CPU has AVX2 and
-// the SIMD level allows it (pipeline/simd.hpp).
+// texel/shading/blinn_bump_pair.hpp — the lighting of Blinn's bump mapping (bump.hpp) for a
+// quad pair's eight lanes in one pass of 256-bit registers, where the CPU has AVX2 and the
+// SIMD level allows it (pipeline/simd.hpp): the perturbed normal and the terms, the specular
+// power and the clamped colour.
 //
 // BlinnBump's pair form otherwise computes them on each quad's four SSE lanes in turn: six
 // normalizations a quad, each a square root and a division, which were the largest part of
 // the `bump` scene's frame (30 % after round 13, docs/performance.md). Eight lanes to a
-// register halve those instructions. Each lane's operations are BlinnBump::litTerms's, in its
-// order (lane_vec.hpp's dot, cross and normalize), with no multiply-add fused, so every lane
-// gets litTerms's bits.
+// register halve those instructions. Each lane's operations are BlinnBump::litTerms's,
+// specularPow's and litColor's, in their order (lane_vec.hpp's dot, cross and normalize),
+// with no multiply-add fused, so every lane gets the four-lane code's bits.
 #pragma once
 
 #include "texel/math.hpp"
