@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -364,6 +365,12 @@ bool prepareQuad(const LanePlanes<N>& planes, const DrawState& st, const PixelTa
   return true;
 }
 
+}  // namespace texel::raster
+
+#include "texel/pipeline/stamp_prepare.hpp"  // prepareStamp: prepareQuad for a 4x2 stamp
+
+namespace texel::raster {
+
 // The quad form's view of a prepared quad of triangle t.
 template <class Shader, int N>
 QuadFragment<typename Shader::Varyings> quadFragment(const setup::Triangle<N>& t, const PreparedQuad<Shader, N>& p) {
@@ -456,6 +463,13 @@ struct QuadBatch {
 
   PreparedQuad<Shader, N>& next() { return quads[count]; }
   void add(const setup::Triangle<N>& t) { triangles[count++] = &t; }  // next() was prepared for t
+  // A stamp of t prepared at next() and the quad after it (prepareStamp; room for two): the
+  // quads that are ready (bit q of `ready`) join the batch, in their order.
+  void addStamp(const setup::Triangle<N>& t, unsigned ready) {
+    if (ready == 2u) quads[count] = quads[count + 1];
+    if (ready & 1u) add(t);
+    if (ready & 2u) add(t);
+  }
 
   void shade(const DrawState& st, const typename Shader::Uniforms& u) {
     vec4 colors[4 * kMax];
@@ -549,14 +563,24 @@ struct LaneCoverage {
   }
 };
 
+// forEachCoveredQuad's default: no stamps, every quad by quadFn.
+struct NoStamps {
+  bool operator()(int, int, const int64_t*) const { return false; }
+};
+
 // Walks the triangle over the tile a quad row at a time and calls quadFn(qx, qy, e, mask)
 // for every quad with a covered lane inside the tile (mask: those lanes; e: the edge functions
 // at lane 2). Where a row is wide enough to pay for it, only the span of quads that can touch
 // all three edges' insides is visited, and inside the span of quads that lie wholly inside
 // them no quad needs an edge test (E is linear: along a row a quad is inside an edge from
 // some quad on, or up to one, and that quad moves by the same amount from row to row).
-template <int N, class QuadFn>
-void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const TileRect& r, QuadFn&& quadFn) {
+// There, two quads side by side, (qx, qy) and (qx + 2, qy), both wholly inside the triangle
+// and the tile, go to stampFn(qx, qy, e) as one 4x2 stamp, in their order; where it returns
+// false (not taken), each goes to quadFn.
+template <int N, class QuadFn, class StampFn = NoStamps>
+void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const TileRect& r, QuadFn&& quadFn,
+                        StampFn&& stampFn = {}) {
+  constexpr bool kStamps = !std::is_same_v<std::decay_t<StampFn>, NoStamps>;
   // Quads are aligned to even pixel coordinates; tiles are too.
   const int qx0 = std::max(t.minX, r.x0) & ~1, qy0 = std::max(t.minY, r.y0) & ~1;
   const int qx1 = std::min(t.maxX, r.x1 - 1), qy1 = std::min(t.maxY, r.y1 - 1);
@@ -625,8 +649,17 @@ void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const T
       int64_t e[3] = {row[0], row[1], row[2]};
       if (sp.lo > 0)
         for (int i = 0; i < 3; ++i) e[i] += sp.lo * quadStep[i];
+      // Stamps start at quads j with j and j + 1 in [stampLo, stampHi]: wholly inside both.
+      const int stampLo = std::max(fullLo, sp.allLo), stampHi = std::min(fullHi, sp.allHi);
       for (int j = sp.lo; j <= sp.hi; ++j, e[0] += quadStep[0], e[1] += quadStep[1], e[2] += quadStep[2]) {
         const int qx = qx0 + 2 * j;
+        if constexpr (kStamps) {
+          if (j >= stampLo && j < stampHi && stampFn(qx, qy, e)) {  // quads j and j + 1
+            ++j;
+            for (int i = 0; i < 3; ++i) e[i] += quadStep[i];
+            continue;
+          }
+        }
         unsigned mask = j >= fullLo && j <= fullHi ? 0xfu : lanesInside(r, qx, qy);
         if (j < sp.allLo || j > sp.allHi) {  // lane l is inside where E_i + offset_i - bias_i >= 0 for all three
           if (e[0] + someOff[0] < 0 || e[1] + someOff[1] < 0 || e[2] + someOff[2] < 0) continue;
@@ -660,21 +693,42 @@ void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const Dra
     const int h = std::min(t.maxY + 1, r.y1) - std::max(t.minY, r.y0);
     if (w * h >= kLargeTriangle) {
       QuadBatch<Shader, N> batch;
-      forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
-        if (!prepareQuad<Shader, N>(planes, st, target, qx, qy, e, steps, mask, batch.next())) return;
-        batch.add(t);
-        if (batch.count == batch.kMax) batch.shade(st, u);
-      });
+      forEachCoveredQuad(
+          t, steps, r,
+          [&](int qx, int qy, const int64_t e[3], unsigned mask) {
+            if (!prepareQuad<Shader, N>(planes, st, target, qx, qy, e, steps, mask, batch.next())) return;
+            batch.add(t);
+            if (batch.count == batch.kMax) batch.shade(st, u);
+          },
+          [&](int qx, int qy, const int64_t e[3]) {
+            if (batch.count + 2 > batch.kMax) batch.shade(st, u);
+            batch.addStamp(t, prepareStamp<Shader, N>(planes, st, target, qx, qy, e, steps, &batch.next()));
+            if (batch.count == batch.kMax) batch.shade(st, u);
+            return true;
+          });
       if (batch.count) batch.shade(st, u);
     } else {
       PreparedQuad<Shader, N> pair[2];
       int count = 0;
-      forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
-        if (!prepareQuad<Shader, N>(planes, st, target, qx, qy, e, steps, mask, pair[count])) return;
-        if (++count < 2) return;
-        shadePreparedPair<Shader, N>(t, st, u, pair);
-        count = 0;
-      });
+      forEachCoveredQuad(
+          t, steps, r,
+          [&](int qx, int qy, const int64_t e[3], unsigned mask) {
+            if (!prepareQuad<Shader, N>(planes, st, target, qx, qy, e, steps, mask, pair[count])) return;
+            if (++count < 2) return;
+            shadePreparedPair<Shader, N>(t, st, u, pair);
+            count = 0;
+          },
+          [&](int qx, int qy, const int64_t e[3]) {
+            if (count != 0) return false;  // a quad waits for its partner: these go one by one
+            const unsigned ready = prepareStamp<Shader, N>(planes, st, target, qx, qy, e, steps, pair);
+            if (ready == 3u) {
+              shadePreparedPair<Shader, N>(t, st, u, pair);
+            } else if (ready != 0u) {  // one quad left: it waits
+              if (ready == 2u) pair[0] = pair[1];
+              count = 1;
+            }
+            return true;
+          });
       if (count) {
         QuadScratch scratch;
         shadePrepared<Shader, N>(t, st, u, pair[0], scratch);
