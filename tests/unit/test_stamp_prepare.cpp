@@ -1,14 +1,17 @@
-// The 4x2 stamps of the forward rasterizer (texel/pipeline/stamp_prepare.hpp): where two quads
-// side by side lie wholly inside a triangle and the tile, the walk hands them over together
-// and prepareStamp interpolates and depth-tests both on eight AVX2 lanes. Its contract is
-// identity with two prepareQuad calls, so every float is compared by its bits:
+// Two quads prepared at once (texel/pipeline/stamp_prepare.hpp): where two quads side by side
+// lie wholly inside a triangle and the tile, the walk hands them over together as a 4x2 stamp
+// (prepareStamp); the small triangles' quads are taken two at a time (prepareQuadPair), of one
+// triangle or of two. Both interpolate and depth-test the two quads on eight AVX2 lanes, and
+// their contract is identity with two prepareQuad calls, so every float is compared by its bits:
 //   - the walk: with a stamp callback it visits the very quads, masks and order it visits
 //     without one, each stamp two quads wholly covered;
-//   - prepareStamp on AVX2 against the scalar level's two prepareQuad calls: depth, 1/w, every
-//     varying of each qualifier (smooth with both perspective hints, noperspective, flat),
-//     the lanes that pass each of the eight depth functions (ties included), the pixels.
+//   - prepareStamp and prepareQuadPair on AVX2 against the scalar level's two prepareQuad
+//     calls: depth, 1/w, every varying of each qualifier (smooth with both perspective hints,
+//     noperspective, flat), the lanes that pass each of the eight depth functions (ties
+//     included), partly covered quads, the pixels.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 #include <tuple>
@@ -39,7 +42,9 @@ struct StampShader {
 constexpr int kN = 5;
 using Prepared = PreparedQuad<StampShader, kN>;
 
-constexpr int kW = 160, kH = 97;  // the buffers (an odd height: the last row has no quad row above)
+// The buffers: an odd width (the last column's quads have a lane past the row, and on the top
+// row past the buffer's end: never read) and an odd height (the last row has no quad row above).
+constexpr int kW = 161, kH = 97;
 
 struct Vertex {
   setup::WindowVertex window;
@@ -121,46 +126,61 @@ void expectSame(const Prepared& a, const Prepared& b, const char* what) {
   EXPECT_EQ(a.px.color[1], b.px.color[1]) << what;
 }
 
+// The draw state of case n: each depth function with and without the test, both hints.
+DrawState stateOf(int n) {
+  DrawState st;
+  st.depth.test = n % 9 != 0;
+  st.depth.func = DepthFunc((n / 2) % 8);  // each with and without ties (tieDepths)
+  st.perspective = (n / 16) % 2 ? PerspectiveHint::Fastest : PerspectiveHint::Nicest;
+  return st;
+}
+
+// Stored depths: random, and for every other case the triangle's own depths on two thirds of
+// its quads (written by a first walk), so that GL_EQUAL, GL_LEQUAL and GL_GEQUAL meet ties.
+void storeDepths(std::mt19937& rng, int n, const setup::Triangle<kN>& t, const TileRect& r,
+                 const PixelTarget& target, std::vector<float>& depth) {
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (float& d : depth) d = u(rng);
+  if (n % 2) return;
+  const LanePlanes<kN> planes = LanePlanes<kN>::of<StampShader>(t);
+  const EdgeSteps steps = EdgeSteps::of(t);
+  DrawState always;
+  forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
+    Prepared p;
+    if (prepareQuad<StampShader, kN>(planes, always, target, qx, qy, e, steps, mask, p) && (qx / 2 + qy) % 3)
+      writeLanes(p.px.depth, p.z, mask);
+  });
+}
+
+struct Buffers {
+  std::vector<float> depth = std::vector<float>(size_t(kW) * kH);
+  std::vector<uint32_t> color = std::vector<uint32_t>(size_t(kW) * kH);
+  PixelTarget target{color.data(), depth.data(), size_t(kW), 0, 0, kH - 1};
+};
+
 TEST(StampPrepare, StampsAreTwoPreparedQuadsForEveryDepthFunctionAndHint) {
   if (simd::supported() < simd::Level::AVX2) GTEST_SKIP() << "no AVX2 on this CPU";
   LevelGuard guard;
   std::mt19937 rng(5);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  std::vector<float> depth(size_t(kW) * kH);
-  std::vector<uint32_t> color(size_t(kW) * kH);
-  const PixelTarget target{color.data(), depth.data(), size_t(kW), 0, 0, kH - 1};
+  Buffers b;
   int stamps = 0, partial = 0;
   for (int n = 0; n < 160; ++n) {
     Vertex v[3];
     setup::Triangle<kN> t;
     if (!randomTriangle(rng, v, t)) continue;
-    DrawState st;
-    st.depth.test = n % 9 != 0;
-    st.depth.func = DepthFunc((n / 2) % 8);  // each with and without ties (n % 2 below)
-    st.perspective = (n / 16) % 2 ? PerspectiveHint::Fastest : PerspectiveHint::Nicest;
-    // Stored depths: random, and for every other triangle its own depths where it covers
-    // (written by a first walk), so that the ties of GL_EQUAL, GL_LEQUAL and GL_GEQUAL occur.
-    for (float& d : depth) d = u(rng);
+    const DrawState st = stateOf(n);
+    const TileRect& r = kTiles[size_t(n) % 3];
+    storeDepths(rng, n, t, r, b.target, b.depth);
     const LanePlanes<kN> planes = LanePlanes<kN>::of<StampShader>(t);
     const EdgeSteps steps = EdgeSteps::of(t);
-    const TileRect& r = kTiles[size_t(n) % 3];
-    if (n % 2 == 0) {
-      DrawState always = st;
-      always.depth.test = false;
-      forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
-        Prepared p;
-        if (prepareQuad<StampShader, kN>(planes, always, target, qx, qy, e, steps, mask, p) && (qx / 2 + qy) % 3)
-          writeLanes(p.px.depth, p.z, mask);
-      });
-    }
     forEachCoveredQuad(
         t, steps, r, [](int, int, const int64_t*, unsigned) {},
         [&](int qx, int qy, const int64_t e[3]) {
           Prepared stamp[2], quads[2];
           simd::setLevel(simd::Level::AVX2);
-          const unsigned ready = prepareStamp<StampShader, kN>(planes, st, target, qx, qy, e, steps, stamp);
+          const unsigned ready = prepareStamp<StampShader, kN>(planes, st, b.target, qx, qy, e, steps, stamp);
           simd::setLevel(simd::Level::Scalar);  // two prepareQuad calls
-          const unsigned expected = prepareStamp<StampShader, kN>(planes, st, target, qx, qy, e, steps, quads);
+          const unsigned expected = prepareStamp<StampShader, kN>(planes, st, b.target, qx, qy, e, steps, quads);
           EXPECT_EQ(ready, expected) << "at " << qx << "," << qy;
           for (int q = 0; q < 2; ++q)
             if (expected & (1u << q)) expectSame(stamp[q], quads[q], q ? "quad 1" : "quad 0");
@@ -171,6 +191,66 @@ TEST(StampPrepare, StampsAreTwoPreparedQuadsForEveryDepthFunctionAndHint) {
   }
   EXPECT_GT(stamps, 1000);
   EXPECT_GT(partial, 100);  // the depth test left some quads partly (or not) live
+}
+
+// Every covered quad of a triangle over the tile, in the walk's order.
+std::vector<CoveredQuad> coveredQuads(const setup::Triangle<kN>& t, const EdgeSteps& steps, const TileRect& r) {
+  std::vector<CoveredQuad> out;
+  forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
+    out.push_back({qx, qy, {e[0], e[1], e[2]}, mask});
+  });
+  return out;
+}
+
+// prepareQuadPair of quad[0] and quad[1] (of the triangles with planes[q], steps[q]) on AVX2
+// against the scalar level's prepareQuad calls; counts the partly covered quads.
+template <QuadPairKind kKind>
+void expectPairIsTwoQuads(const LanePlanes<kN>* const planes[2], const EdgeSteps* const steps[2],
+                          const DrawState& st, const PixelTarget& target, const CoveredQuad quad[2], int& partial) {
+  Prepared pair[2], quads[2];
+  simd::setLevel(simd::Level::AVX2);
+  const unsigned ready = prepareQuadPair<StampShader, kN, QuadPass::Forward, kKind>(planes, steps, st, target, quad, pair);
+  simd::setLevel(simd::Level::Scalar);
+  const unsigned expected =
+      prepareQuadPair<StampShader, kN, QuadPass::Forward, kKind>(planes, steps, st, target, quad, quads);
+  EXPECT_EQ(ready, expected) << "at " << quad[0].qx << "," << quad[0].qy;
+  for (int q = 0; q < 2; ++q) {
+    if (expected & (1u << q)) expectSame(pair[q], quads[q], q ? "quad 1" : "quad 0");
+    if (quad[q].mask != 0xfu) ++partial;
+  }
+}
+
+TEST(StampPrepare, PairsOfQuadsOfOneOrTwoTrianglesAreTwoPreparedQuads) {
+  if (simd::supported() < simd::Level::AVX2) GTEST_SKIP() << "no AVX2 on this CPU";
+  LevelGuard guard;
+  std::mt19937 rng(9);
+  Buffers b;
+  int pairs = 0, partial = 0;
+  for (int n = 0; n < 240; ++n) {
+    Vertex v[2][3];
+    setup::Triangle<kN> t[2];
+    if (!randomTriangle(rng, v[0], t[0]) || !randomTriangle(rng, v[1], t[1])) continue;
+    const DrawState st = stateOf(n);
+    const TileRect& r = kTiles[size_t(n) % 3];
+    storeDepths(rng, n, t[0], r, b.target, b.depth);
+    const LanePlanes<kN> planes[2] = {LanePlanes<kN>::of<StampShader>(t[0]), LanePlanes<kN>::of<StampShader>(t[1])};
+    const EdgeSteps steps[2] = {EdgeSteps::of(t[0]), EdgeSteps::of(t[1])};
+    const std::vector<CoveredQuad> quads[2] = {coveredQuads(t[0], steps[0], r), coveredQuads(t[1], steps[1], r)};
+    // One triangle's quads two at a time, as rasterizeTriangle takes them.
+    const LanePlanes<kN>* const same[2] = {&planes[0], &planes[0]};
+    const EdgeSteps* const sameSteps[2] = {&steps[0], &steps[0]};
+    for (size_t k = 0; k + 1 < quads[0].size(); k += 2, ++pairs)
+      expectPairIsTwoQuads<QuadPairKind::OneTriangle>(same, sameSteps, st, b.target, &quads[0][k], partial);
+    // A quad of each triangle.
+    const LanePlanes<kN>* const two[2] = {&planes[0], &planes[1]};
+    const EdgeSteps* const twoSteps[2] = {&steps[0], &steps[1]};
+    for (size_t k = 0; k < std::min(quads[0].size(), quads[1].size()); ++k, ++pairs) {
+      const CoveredQuad quad[2] = {quads[0][k], quads[1][k]};
+      expectPairIsTwoQuads<QuadPairKind::TwoTriangles>(two, twoSteps, st, b.target, quad, partial);
+    }
+  }
+  EXPECT_GT(pairs, 2000);
+  EXPECT_GT(partial, 500);
 }
 
 }  // namespace

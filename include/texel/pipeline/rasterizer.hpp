@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
@@ -493,11 +494,11 @@ struct QuadBatch {
   }
 };
 
-// Shades two prepared quads of triangle t in one call of the shader's pair form, and writes
-// them (QuadBatch's work for one pair, without its bookkeeping).
+// Shades two prepared quads of triangle t, p[0] and p[1], in one call of the shader's pair
+// form, and writes them (QuadBatch's work for one pair, without its bookkeeping).
 template <class Shader, int N>
 void shadePreparedPair(const setup::Triangle<N>& t, const DrawState& st, const typename Shader::Uniforms& u,
-                       PreparedQuad<Shader, N> (&p)[2]) {
+                       PreparedQuad<Shader, N>* p) {
   QuadPair<typename Shader::Varyings> pair{{quadFragment(t, p[0]), quadFragment(t, p[1])}};
   vec4 colors[8];
   clearIdleColors(p[0], colors);
@@ -708,30 +709,38 @@ void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const Dra
           });
       if (batch.count) batch.shade(st, u);
     } else {
-      PreparedQuad<Shader, N> pair[2];
-      int count = 0;
-      forEachCoveredQuad(
-          t, steps, r,
-          [&](int qx, int qy, const int64_t e[3], unsigned mask) {
-            if (!prepareQuad<Shader, N>(planes, st, target, qx, qy, e, steps, mask, pair[count])) return;
-            if (++count < 2) return;
-            shadePreparedPair<Shader, N>(t, st, u, pair);
-            count = 0;
-          },
-          [&](int qx, int qy, const int64_t e[3]) {
-            if (count != 0) return false;  // a quad waits for its partner: these go one by one
-            const unsigned ready = prepareStamp<Shader, N>(planes, st, target, qx, qy, e, steps, pair);
-            if (ready == 3u) {
-              shadePreparedPair<Shader, N>(t, st, u, pair);
-            } else if (ready != 0u) {  // one quad left: it waits
-              if (ready == 2u) pair[0] = pair[1];
-              count = 1;
-            }
-            return true;
-          });
+      // The covered quads two at a time as the walk finds them (prepareQuadPair), and those
+      // ready shaded two at a time, in their order.
+      const LanePlanes<N>* const both[2] = {&planes, &planes};
+      const EdgeSteps* const bothSteps[2] = {&steps, &steps};
+      CoveredQuad covered[2];
+      int waiting = 0;  // covered, not prepared yet
+      PreparedQuad<Shader, N> ready[3];
+      int count = 0;  // prepared, not shaded yet
+      auto shadeReady = [&] {
+        if (count < 2) return;
+        shadePreparedPair<Shader, N>(t, st, u, ready);
+        if (count == 3) ready[0] = ready[2];
+        count -= 2;
+      };
+      forEachCoveredQuad(t, steps, r, [&](int qx, int qy, const int64_t e[3], unsigned mask) {
+        covered[waiting++] = {qx, qy, {e[0], e[1], e[2]}, mask};
+        if (waiting < 2) return;
+        waiting = 0;
+        const unsigned prepared = prepareQuadPair<Shader, N, QuadPass::Forward, QuadPairKind::OneTriangle>(
+            both, bothSteps, st, target, covered, ready + count);
+        if (prepared == 2u) ready[count] = ready[count + 1];
+        count += std::popcount(prepared);
+        shadeReady();
+      });
+      if (waiting &&
+          prepareQuad<Shader, N>(planes, st, target, covered[0].qx, covered[0].qy, covered[0].e, steps,
+                                 covered[0].mask, ready[count]))
+        ++count;
+      shadeReady();
       if (count) {
         QuadScratch scratch;
-        shadePrepared<Shader, N>(t, st, u, pair[0], scratch);
+        shadePrepared<Shader, N>(t, st, u, ready[0], scratch);
       }
     }
   } else {

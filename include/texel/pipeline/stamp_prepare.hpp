@@ -1,13 +1,15 @@
-// texel/pipeline/stamp_prepare.hpp — two horizontally adjacent quads, a 4x2 stamp, interpolated
-// and depth-tested at once: prepareQuad's work for both on the eight lanes of an AVX2 register.
-// Part of rasterizer.hpp, which includes it after prepareQuad.
+// texel/pipeline/stamp_prepare.hpp — two quads interpolated and depth-tested at once:
+// prepareQuad's work for both on the eight lanes of an AVX2 register (prepareQuadPair), among
+// them two horizontally adjacent quads of a triangle, a 4x2 stamp (prepareStamp). Part of
+// rasterizer.hpp, which includes it after prepareQuad.
 //
-// The walk (forEachCoveredQuad) hands over such a stamp where both quads lie wholly inside the
-// triangle and the tile. Each lane's barycentrics, depth, depth test, 1/w and varyings are the
-// IEEE operations prepareQuad performs, in its order (no multiply-add is fused: the target is
-// AVX2 without FMA), so both quads come out bit for bit as two prepareQuad calls make them;
-// without AVX2 (simd.hpp), for a shader that reads a lane's struct, or for an edge function
-// beyond 2^51, the stamp is two such calls.
+// The walk (forEachCoveredQuad) hands over a stamp where both quads lie wholly inside the
+// triangle and the tile; the small triangles' quads are taken two at a time as they come.
+// Each lane's barycentrics, depth, depth test, 1/w and varyings are the IEEE operations
+// prepareQuad performs, in its order (no multiply-add is fused: the target is AVX2 without
+// FMA), so both quads come out bit for bit as two prepareQuad calls make them; without AVX2
+// (simd.hpp), for a shader that reads a lane's struct, or for an edge function beyond 2^51,
+// they are two such calls.
 #pragma once
 
 #include <cstdint>
@@ -24,40 +26,64 @@ namespace texel::raster {
 
 #define TEXEL_STAMP_AVX2 __attribute__((target("avx2")))
 
-// A Lanes4 of the triangle's planes in both halves.
-[[gnu::always_inline]] TEXEL_STAMP_AVX2 inline __m256 stampSplat(const Lanes4& v) { return _mm256_broadcast_ps(&v.v); }
+// Quad 0's Lanes4 a in the low half, quad 1's b in the high half (kSame: b is a, one load).
+template <bool kSame>
+[[gnu::always_inline]] TEXEL_STAMP_AVX2 inline __m256 bothQuads(const Lanes4& a, const Lanes4& b) {
+  if constexpr (kSame) return _mm256_broadcast_ps(&a.v);
+  return _mm256_insertf128_ps(_mm256_castps128_ps256(a.v), b.v, 1);
+}
 
-// Edge function e at lane 2 of quad 0 plus each lane's offset (quad 1: also quadStep), as
-// floats times invArea: Lanes4::fromInt64Below2p51's conversion (exact as doubles, one rounding
-// to float) on four int64 lanes at a time. Quad 0's lanes in the low half.
-[[gnu::always_inline]] TEXEL_STAMP_AVX2 inline __m256 stampBarycentric(int64_t e, int64_t quadStep,
-                                                                       const int64_t offset[4], __m256 invArea) {
+// Each quad's edge function at its lane 2 plus each lane's offset, as floats times invArea:
+// Lanes4::fromInt64Below2p51's conversion (exact as doubles, one rounding to float) on four
+// int64 lanes at a time. Quad 0's lanes in the low half.
+[[gnu::always_inline]] TEXEL_STAMP_AVX2 inline __m256 pairBarycentric(int64_t e0, const int64_t offset0[4], int64_t e1,
+                                                                      const int64_t offset1[4], __m256 invArea) {
   const __m256d magic = _mm256_set1_pd(6755399441055744.0);  // 1.5 * 2^52
   const __m256i m = _mm256_castpd_si256(magic);
-  const __m256i lanes = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(offset));
-  const __m256i quad0 = _mm256_add_epi64(_mm256_set1_epi64x(e), lanes);
-  const __m256i quad1 = _mm256_add_epi64(_mm256_set1_epi64x(e + quadStep), lanes);
+  const __m256i quad0 =
+      _mm256_add_epi64(_mm256_set1_epi64x(e0), _mm256_loadu_si256(reinterpret_cast<const __m256i*>(offset0)));
+  const __m256i quad1 =
+      _mm256_add_epi64(_mm256_set1_epi64x(e1), _mm256_loadu_si256(reinterpret_cast<const __m256i*>(offset1)));
   const __m128 f0 = _mm256_cvtpd_ps(_mm256_sub_pd(_mm256_castsi256_pd(_mm256_add_epi64(quad0, m)), magic));
   const __m128 f1 = _mm256_cvtpd_ps(_mm256_sub_pd(_mm256_castsi256_pd(_mm256_add_epi64(quad1, m)), magic));
   return _mm256_mul_ps(_mm256_insertf128_ps(_mm256_castps128_ps256(f0), f1, 1), invArea);
 }
 
 // The sign bits of eight lanes (a lambda here would not take the AVX2 target).
-[[gnu::always_inline]] TEXEL_STAMP_AVX2 inline unsigned stampBits(__m256 m) { return unsigned(_mm256_movemask_ps(m)); }
+[[gnu::always_inline]] TEXEL_STAMP_AVX2 inline unsigned laneBits8(__m256 m) { return unsigned(_mm256_movemask_ps(m)); }
 
 // depthPasses on eight lanes: bit k set where lane k passes.
-[[gnu::always_inline]] TEXEL_STAMP_AVX2 inline unsigned stampDepthPasses(DepthFunc func, __m256 z, __m256 stored) {
+[[gnu::always_inline]] TEXEL_STAMP_AVX2 inline unsigned pairDepthPasses(DepthFunc func, __m256 z, __m256 stored) {
   switch (func) {
     case DepthFunc::Never: return 0u;
-    case DepthFunc::Less: return stampBits(_mm256_cmp_ps(z, stored, _CMP_LT_OQ));
-    case DepthFunc::Equal: return stampBits(_mm256_cmp_ps(z, stored, _CMP_EQ_OQ));
-    case DepthFunc::LEqual: return stampBits(_mm256_cmp_ps(z, stored, _CMP_LE_OQ));
-    case DepthFunc::Greater: return stampBits(_mm256_cmp_ps(z, stored, _CMP_GT_OQ));
-    case DepthFunc::NotEqual: return stampBits(_mm256_cmp_ps(z, stored, _CMP_NEQ_UQ));  // true for NaN, as !=
-    case DepthFunc::GEqual: return stampBits(_mm256_cmp_ps(z, stored, _CMP_GE_OQ));
+    case DepthFunc::Less: return laneBits8(_mm256_cmp_ps(z, stored, _CMP_LT_OQ));
+    case DepthFunc::Equal: return laneBits8(_mm256_cmp_ps(z, stored, _CMP_EQ_OQ));
+    case DepthFunc::LEqual: return laneBits8(_mm256_cmp_ps(z, stored, _CMP_LE_OQ));
+    case DepthFunc::Greater: return laneBits8(_mm256_cmp_ps(z, stored, _CMP_GT_OQ));
+    case DepthFunc::NotEqual: return laneBits8(_mm256_cmp_ps(z, stored, _CMP_NEQ_UQ));  // true for NaN, as !=
+    case DepthFunc::GEqual: return laneBits8(_mm256_cmp_ps(z, stored, _CMP_GE_OQ));
     case DepthFunc::Always: return 0xffu;
   }
   return 0u;
+}
+
+// A quad's stored depths as depthTest reads them: lanes 0, 1 from the top row, 2, 3 from the
+// bottom one; the lanes outside `mask` 0 and not read (a masked load: a partial quad's pixels
+// may lie past the buffer's end).
+[[gnu::always_inline]] TEXEL_STAMP_AVX2 inline __m128 storedDepths(const QuadPixels& px, unsigned mask) {
+  if (mask == 0xfu)
+    return _mm_castpd_ps(_mm_loadh_pd(_mm_load_sd(reinterpret_cast<const double*>(px.depth[0])),
+                                      reinterpret_cast<const double*>(px.depth[1])));
+  auto laneMask = [](unsigned two) {  // a row's two lanes
+    return _mm_setr_epi32(two & 1u ? -1 : 0, two & 2u ? -1 : 0, 0, 0);
+  };
+  return _mm_movelh_ps(_mm_maskload_ps(px.depth[0], laneMask(mask & 3u)),
+                       _mm_maskload_ps(px.depth[1], laneMask(mask >> 2)));
+}
+// A stamp's stored depths (quad 1 right of quad 0): each row's four pixels in one load.
+[[gnu::always_inline]] TEXEL_STAMP_AVX2 inline __m256 stampDepths(const QuadPixels& px) {
+  const __m128 top = _mm_loadu_ps(px.depth[0]), bottom = _mm_loadu_ps(px.depth[1]);
+  return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_movelh_ps(top, bottom)), _mm_movehl_ps(bottom, top), 1);
 }
 
 // Quad 0's four floats (low half of v) to a, quad 1's to b.
@@ -66,42 +92,67 @@ namespace texel::raster {
   _mm_storeu_ps(b, _mm256_extractf128_ps(v, 1));
 }
 
-// prepareQuad of the stamp's two quads, both wholly covered, on AVX2; p[0] at (qx, qy) with
-// the edge functions e at its lane 2, p[1] at (qx + 2, qy). Bit q of the result: quad q has a
-// lane that passed the depth test (Forward), and only those quads are ready to shade.
-template <class Shader, int N, QuadPass kPass>
-TEXEL_STAMP_AVX2 unsigned prepareStampAvx2(const LanePlanes<N>& planes, const DrawState& st,
-                                           const PixelTarget& target, int qx, int qy, const int64_t e[3],
-                                           const EdgeSteps& steps, PreparedQuad<Shader, N>* p) {
+// A covered quad as the walk hands it over: at (qx, qy), the edge functions e at its lane 2
+// (of the triangle whose planes and steps go with it), its covered lanes.
+struct CoveredQuad {
+  int qx, qy;
+  int64_t e[3];
+  unsigned mask;
+};
+
+// What prepareQuadPairAvx2 may take for granted about its two quads.
+enum class QuadPairKind {
+  TwoTriangles,  // quad q of triangle q
+  OneTriangle,   // of one triangle: planes[1] and steps[1] are planes[0] and steps[0]
+  Stamp,         // of one triangle, quad 1 right of quad 0, both wholly covered: quad[1] is not read
+};
+
+// prepareQuad of two quads on AVX2, quad q of the triangle with planes[q] and steps[q]
+// (below2p51), into p[q]. Bit q of the result: prepareQuad would have returned true for quad q
+// (a lane passed the depth test, Forward), and only those quads are ready to shade.
+template <class Shader, int N, QuadPass kPass, QuadPairKind kKind>
+TEXEL_STAMP_AVX2 unsigned prepareQuadPairAvx2(const LanePlanes<N>* const planes[2], const EdgeSteps* const steps[2],
+                                              const DrawState& st, const PixelTarget& target,
+                                              const CoveredQuad quad[2], PreparedQuad<Shader, N>* p) {
   static constexpr Qualifiers<typename Shader::Varyings> kQualifiers = shaderQualifiers<Shader>();
   const bool perspective = st.perspective == PerspectiveHint::Nicest;
+  constexpr bool kStamp = kKind == QuadPairKind::Stamp, kSame = kKind != QuadPairKind::TwoTriangles;
+  const LanePlanes<N>&a = *planes[0], &b = *planes[kSame ? 0 : 1];
+  const EdgeSteps &sa = *steps[0], &sb = *steps[kSame ? 0 : 1];
+  const int64_t* e0 = quad[0].e;
+  const int64_t stampNext[3] = {e0[0] + 2 * sa.stepX[0], e0[1] + 2 * sa.stepX[1], e0[2] + 2 * sa.stepX[2]};
+  const int64_t* e1 = kStamp ? stampNext : quad[1].e;
+  const int qx[2] = {quad[0].qx, kStamp ? quad[0].qx + 2 : quad[1].qx}, qy[2] = {quad[0].qy, quad[kStamp ? 0 : 1].qy};
+  const unsigned mask[2] = {kStamp ? 0xfu : quad[0].mask, kStamp ? 0xfu : quad[1].mask};
   // QuadDepth::of on both quads.
-  const __m256 invArea = stampSplat(planes.invArea);
-  const __m256 l1 = stampBarycentric(e[1], 2 * steps.stepX[1], steps.lanes1, invArea);
-  const __m256 l2 = stampBarycentric(e[2], 2 * steps.stepX[2], steps.lanes2, invArea);
-  const __m256 zSum = _mm256_add_ps(_mm256_add_ps(stampSplat(planes.z0), _mm256_mul_ps(l1, stampSplat(planes.dz1))),
-                                    _mm256_mul_ps(l2, stampSplat(planes.dz2)));
+  const __m256 invArea = bothQuads<kSame>(a.invArea, b.invArea);
+  const __m256 l1 = pairBarycentric(e0[1], sa.lanes1, e1[1], sb.lanes1, invArea);
+  const __m256 l2 = pairBarycentric(e0[2], sa.lanes2, e1[2], sb.lanes2, invArea);
+  const __m256 zSum = _mm256_add_ps(
+      _mm256_add_ps(bothQuads<kSame>(a.z0, b.z0), _mm256_mul_ps(l1, bothQuads<kSame>(a.dz1, b.dz1))),
+      _mm256_mul_ps(l2, bothQuads<kSame>(a.dz2, b.dz2)));
   const __m256 z = _mm256_min_ps(_mm256_max_ps(zSum, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));  // clamp01
   const __m256 l0 = _mm256_sub_ps(_mm256_sub_ps(_mm256_set1_ps(1.0f), l1), l2);
   for (int q = 0; q < 2; ++q) {
-    p[q].px = QuadPixels(target, qx + 2 * q, qy);
-    p[q].qx = qx + 2 * q;
-    p[q].qy = qy;
-    p[q].live = 0xfu;
+    p[q].px = QuadPixels(target, qx[q], qy[q]);
+    p[q].qx = qx[q];
+    p[q].qy = qy[q];
+    p[q].live = mask[q];
   }
-  unsigned live = 0xffu;
   if constexpr (kPass == QuadPass::Forward) {
-    if (st.depth.test) {  // depthTest: the stored depths of the two rows, four pixels each
-      const __m128 top = _mm_loadu_ps(p[0].px.depth[0]), bottom = _mm_loadu_ps(p[0].px.depth[1]);
-      const __m256 stored = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_movelh_ps(top, bottom)),
-                                                 _mm_movehl_ps(bottom, top), 1);
-      live = stampDepthPasses(st.depth.func, z, stored);
-      p[0].live = live & 0xfu;
-      p[1].live = live >> 4;
+    if (st.depth.test) {  // depthTest on both
+      const __m256 stored =
+          kStamp ? stampDepths(p[0].px)
+                 : _mm256_insertf128_ps(_mm256_castps128_ps256(storedDepths(p[0].px, mask[0])),
+                                        storedDepths(p[1].px, mask[1]), 1);
+      const unsigned passes = pairDepthPasses(st.depth.func, z, stored);
+      p[0].live &= passes & 0xfu;
+      p[1].live &= passes >> 4;
     }
   }
-  const __m256 p0 = _mm256_mul_ps(l0, stampSplat(planes.invW0)), p1 = _mm256_mul_ps(l1, stampSplat(planes.invW1));
-  const __m256 p2 = _mm256_mul_ps(l2, stampSplat(planes.invW2));
+  const __m256 p0 = _mm256_mul_ps(l0, bothQuads<kSame>(a.invW0, b.invW0));
+  const __m256 p1 = _mm256_mul_ps(l1, bothQuads<kSame>(a.invW1, b.invW1));
+  const __m256 p2 = _mm256_mul_ps(l2, bothQuads<kSame>(a.invW2, b.invW2));
   const __m256 sum = _mm256_add_ps(_mm256_add_ps(p0, p1), p2);
   // Eq. 14.9's perspective-correct barycentrics where 1/w is finite, as prepareQuad.
   const __m256 finite = _mm256_and_ps(_mm256_cmp_ps(sum, _mm256_setzero_ps(), _CMP_GT_OQ),
@@ -112,37 +163,63 @@ TEXEL_STAMP_AVX2 unsigned prepareStampAvx2(const LanePlanes<N>& planes, const Dr
   storeHalves(sum, p[0].oneOverW, p[1].oneOverW);
   for (int k = 0; k < N; ++k) {
     const Qualifier qualifier = kQualifiers[size_t(k)];
-    __m256 v = stampSplat(planes.a0[k]);
+    __m256 v = bothQuads<kSame>(a.a0[k], b.a0[k]);
     if (qualifier != Qualifier::Flat) {
       const bool smooth = qualifier == Qualifier::Smooth && perspective;
-      v = _mm256_add_ps(_mm256_add_ps(v, _mm256_mul_ps(smooth ? b1 : l1, stampSplat(planes.d1[k]))),
-                        _mm256_mul_ps(smooth ? b2 : l2, stampSplat(planes.d2[k])));
+      v = _mm256_add_ps(_mm256_add_ps(v, _mm256_mul_ps(smooth ? b1 : l1, bothQuads<kSame>(a.d1[k], b.d1[k]))),
+                        _mm256_mul_ps(smooth ? b2 : l2, bothQuads<kSame>(a.d2[k], b.d2[k])));
     }
     storeHalves(v, reinterpret_cast<float*>(&p[0].varyingLanes[k]), reinterpret_cast<float*>(&p[1].varyingLanes[k]));
   }
-  return unsigned((live & 0xfu) != 0) | unsigned((live >> 4) != 0) << 1;
+  return unsigned(p[0].live != 0) | unsigned(p[1].live != 0) << 1;
 }
 
 #undef TEXEL_STAMP_AVX2
 
 #endif
 
-// prepareQuad of a stamp's two quads, both wholly covered: p[0] at (qx, qy), whose lane 2 has
-// the edge functions e, and p[1] at (qx + 2, qy). Bit q of the result: quad q is ready to shade
-// (prepareQuad returned true for it).
+// prepareQuad of two covered quads, quad q of the triangle with planes[q] and steps[q], into
+// p[q]: on AVX2 at once, else one by one. Bit q of the result: quad q is ready to shade
+// (prepareQuad returned true for it). kKind: OneTriangle where both are of one triangle.
+template <class Shader, int N, QuadPass kPass = QuadPass::Forward, QuadPairKind kKind = QuadPairKind::TwoTriangles>
+unsigned prepareQuadPair(const LanePlanes<N>* const planes[2], const EdgeSteps* const steps[2], const DrawState& st,
+                         const PixelTarget& target, const CoveredQuad quad[2], PreparedQuad<Shader, N>* p) {
+  static_assert(kKind != QuadPairKind::Stamp, "a stamp is prepareStamp's");
+#if defined(__x86_64__)
+  if constexpr (ReadsVaryingsAcrossLanes<Shader>) {
+    if (steps[0]->below2p51 && steps[1]->below2p51 && simd::active() >= simd::Level::AVX2)
+      return prepareQuadPairAvx2<Shader, N, kPass, kKind>(planes, steps, st, target, quad, p);
+  }
+#endif
+  unsigned ready = 0;
+  for (int q = 0; q < 2; ++q)
+    if (prepareQuad<Shader, N, kPass>(*planes[q], st, target, quad[q].qx, quad[q].qy, quad[q].e, *steps[q],
+                                      quad[q].mask, p[q]))
+      ready |= 1u << q;
+  return ready;
+}
+
+// prepareQuadPair of a stamp's two quads of one triangle, both wholly covered: p[0] at (qx, qy),
+// whose lane 2 has the edge functions e, and p[1] at (qx + 2, qy).
 template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
 unsigned prepareStamp(const LanePlanes<N>& planes, const DrawState& st, const PixelTarget& target, int qx, int qy,
                       const int64_t e[3], const EdgeSteps& steps, PreparedQuad<Shader, N>* p) {
+  const LanePlanes<N>* const both[2] = {&planes, &planes};
+  const EdgeSteps* const bothSteps[2] = {&steps, &steps};
 #if defined(__x86_64__)
   if constexpr (ReadsVaryingsAcrossLanes<Shader>) {
-    if (steps.below2p51 && simd::active() >= simd::Level::AVX2)
-      return prepareStampAvx2<Shader, N, kPass>(planes, st, target, qx, qy, e, steps, p);
+    if (steps.below2p51 && simd::active() >= simd::Level::AVX2) {
+      const CoveredQuad first[2] = {{qx, qy, {e[0], e[1], e[2]}, 0xfu}, {}};
+      return prepareQuadPairAvx2<Shader, N, kPass, QuadPairKind::Stamp>(both, bothSteps, st, target, first, p);
+    }
   }
 #endif
-  const int64_t next[3] = {e[0] + 2 * steps.stepX[0], e[1] + 2 * steps.stepX[1], e[2] + 2 * steps.stepX[2]};
-  const bool first = prepareQuad<Shader, N, kPass>(planes, st, target, qx, qy, e, steps, 0xfu, p[0]);
-  const bool second = prepareQuad<Shader, N, kPass>(planes, st, target, qx + 2, qy, next, steps, 0xfu, p[1]);
-  return unsigned(first) | unsigned(second) << 1;
+  const CoveredQuad quad[2] = {{qx, qy, {e[0], e[1], e[2]}, 0xfu},
+                               {qx + 2,
+                                qy,
+                                {e[0] + 2 * steps.stepX[0], e[1] + 2 * steps.stepX[1], e[2] + 2 * steps.stepX[2]},
+                                0xfu}};
+  return prepareQuadPair<Shader, N, kPass>(both, bothSteps, st, target, quad, p);
 }
 
 }  // namespace texel::raster
