@@ -1,8 +1,8 @@
 // Two quads prepared at once (texel/pipeline/stamp_prepare.hpp): where two quads side by side
 // lie wholly inside a triangle and the tile, the walk hands them over together as a 4x2 stamp
-// (prepareStamp); the small triangles' quads are taken two at a time (prepareQuadPair), of one
-// triangle or of two. Both interpolate and depth-test the two quads on eight AVX2 lanes, and
-// their contract is identity with two prepareQuad calls, so every float is compared by its bits:
+// (prepareStamp); the small triangles' quads are taken two at a time (prepareQuadPair). Both
+// interpolate and depth-test the two quads on eight AVX2 lanes, and their contract is identity
+// with two prepareQuad calls, so every float is compared by its bits:
 //   - the walk: with a stamp callback it visits the very quads, masks and order it visits
 //     without one, each stamp two quads wholly covered;
 //   - prepareStamp and prepareQuadPair on AVX2 against the scalar level's two prepareQuad
@@ -202,51 +202,34 @@ std::vector<CoveredQuad> coveredQuads(const setup::Triangle<kN>& t, const EdgeSt
   return out;
 }
 
-// prepareQuadPair of quad[0] and quad[1] (of the triangles with planes[q], steps[q]) on AVX2
-// against the scalar level's prepareQuad calls; counts the partly covered quads.
-template <QuadPairKind kKind>
-void expectPairIsTwoQuads(const LanePlanes<kN>* const planes[2], const EdgeSteps* const steps[2],
-                          const DrawState& st, const PixelTarget& target, const CoveredQuad quad[2], int& partial) {
-  Prepared pair[2], quads[2];
-  simd::setLevel(simd::Level::AVX2);
-  const unsigned ready = prepareQuadPair<StampShader, kN, QuadPass::Forward, kKind>(planes, steps, st, target, quad, pair);
-  simd::setLevel(simd::Level::Scalar);
-  const unsigned expected =
-      prepareQuadPair<StampShader, kN, QuadPass::Forward, kKind>(planes, steps, st, target, quad, quads);
-  EXPECT_EQ(ready, expected) << "at " << quad[0].qx << "," << quad[0].qy;
-  for (int q = 0; q < 2; ++q) {
-    if (expected & (1u << q)) expectSame(pair[q], quads[q], q ? "quad 1" : "quad 0");
-    if (quad[q].mask != 0xfu) ++partial;
-  }
-}
-
-TEST(StampPrepare, PairsOfQuadsOfOneOrTwoTrianglesAreTwoPreparedQuads) {
+TEST(StampPrepare, PairsOfQuadsAreTwoPreparedQuads) {
   if (simd::supported() < simd::Level::AVX2) GTEST_SKIP() << "no AVX2 on this CPU";
   LevelGuard guard;
   std::mt19937 rng(9);
   Buffers b;
   int pairs = 0, partial = 0;
   for (int n = 0; n < 240; ++n) {
-    Vertex v[2][3];
-    setup::Triangle<kN> t[2];
-    if (!randomTriangle(rng, v[0], t[0]) || !randomTriangle(rng, v[1], t[1])) continue;
+    Vertex v[3];
+    setup::Triangle<kN> t;
+    if (!randomTriangle(rng, v, t)) continue;
     const DrawState st = stateOf(n);
     const TileRect& r = kTiles[size_t(n) % 3];
-    storeDepths(rng, n, t[0], r, b.target, b.depth);
-    const LanePlanes<kN> planes[2] = {LanePlanes<kN>::of<StampShader>(t[0]), LanePlanes<kN>::of<StampShader>(t[1])};
-    const EdgeSteps steps[2] = {EdgeSteps::of(t[0]), EdgeSteps::of(t[1])};
-    const std::vector<CoveredQuad> quads[2] = {coveredQuads(t[0], steps[0], r), coveredQuads(t[1], steps[1], r)};
-    // One triangle's quads two at a time, as rasterizeTriangle takes them.
-    const LanePlanes<kN>* const same[2] = {&planes[0], &planes[0]};
-    const EdgeSteps* const sameSteps[2] = {&steps[0], &steps[0]};
-    for (size_t k = 0; k + 1 < quads[0].size(); k += 2, ++pairs)
-      expectPairIsTwoQuads<QuadPairKind::OneTriangle>(same, sameSteps, st, b.target, &quads[0][k], partial);
-    // A quad of each triangle.
-    const LanePlanes<kN>* const two[2] = {&planes[0], &planes[1]};
-    const EdgeSteps* const twoSteps[2] = {&steps[0], &steps[1]};
-    for (size_t k = 0; k < std::min(quads[0].size(), quads[1].size()); ++k, ++pairs) {
-      const CoveredQuad quad[2] = {quads[0][k], quads[1][k]};
-      expectPairIsTwoQuads<QuadPairKind::TwoTriangles>(two, twoSteps, st, b.target, quad, partial);
+    storeDepths(rng, n, t, r, b.target, b.depth);
+    const LanePlanes<kN> planes = LanePlanes<kN>::of<StampShader>(t);
+    const EdgeSteps steps = EdgeSteps::of(t);
+    // The covered quads two at a time, as rasterizeTriangle takes a small triangle's.
+    const std::vector<CoveredQuad> quads = coveredQuads(t, steps, r);
+    for (size_t k = 0; k + 1 < quads.size(); k += 2, ++pairs) {
+      Prepared pair[2], twoQuads[2];
+      simd::setLevel(simd::Level::AVX2);
+      const unsigned ready = prepareQuadPair<StampShader, kN>(planes, steps, st, b.target, &quads[k], pair);
+      simd::setLevel(simd::Level::Scalar);  // two prepareQuad calls
+      const unsigned expected = prepareQuadPair<StampShader, kN>(planes, steps, st, b.target, &quads[k], twoQuads);
+      EXPECT_EQ(ready, expected) << "at " << quads[k].qx << "," << quads[k].qy;
+      for (int q = 0; q < 2; ++q) {
+        if (expected & (1u << q)) expectSame(pair[q], twoQuads[q], q ? "quad 1" : "quad 0");
+        if (quads[k + size_t(q)].mask != 0xfu) ++partial;
+      }
     }
   }
   EXPECT_GT(pairs, 2000);

@@ -711,8 +711,6 @@ void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const Dra
     } else {
       // The covered quads two at a time as the walk finds them (prepareQuadPair), and those
       // ready shaded two at a time, in their order.
-      const LanePlanes<N>* const both[2] = {&planes, &planes};
-      const EdgeSteps* const bothSteps[2] = {&steps, &steps};
       CoveredQuad covered[2];
       int waiting = 0;  // covered, not prepared yet
       PreparedQuad<Shader, N> ready[3];
@@ -727,8 +725,7 @@ void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const Dra
         covered[waiting++] = {qx, qy, {e[0], e[1], e[2]}, mask};
         if (waiting < 2) return;
         waiting = 0;
-        const unsigned prepared = prepareQuadPair<Shader, N, QuadPass::Forward, QuadPairKind::OneTriangle>(
-            both, bothSteps, st, target, covered, ready + count);
+        const unsigned prepared = prepareQuadPair<Shader, N>(planes, steps, st, target, covered, ready + count);
         if (prepared == 2u) ready[count] = ready[count + 1];
         count += std::popcount(prepared);
         shadeReady();

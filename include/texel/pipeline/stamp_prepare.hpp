@@ -4,7 +4,7 @@
 // rasterizer.hpp, which includes it after prepareQuad.
 //
 // The walk (forEachCoveredQuad) hands over a stamp where both quads lie wholly inside the
-// triangle and the tile; the small triangles' quads are taken two at a time as they come.
+// triangle and the tile; the small triangles' quads are taken two at a time as they come (prepareQuadPair).
 // Each lane's barycentrics, depth, depth test, 1/w and varyings are the IEEE operations
 // prepareQuad performs, in its order (no multiply-add is fused: the target is AVX2 without
 // FMA), so both quads come out bit for bit as two prepareQuad calls make them; without AVX2
@@ -26,24 +26,19 @@ namespace texel::raster {
 
 #define TEXEL_STAMP_AVX2 __attribute__((target("avx2")))
 
-// Quad 0's Lanes4 a in the low half, quad 1's b in the high half (kSame: b is a, one load).
-template <bool kSame>
-[[gnu::always_inline]] TEXEL_STAMP_AVX2 inline __m256 bothQuads(const Lanes4& a, const Lanes4& b) {
-  if constexpr (kSame) return _mm256_broadcast_ps(&a.v);
-  return _mm256_insertf128_ps(_mm256_castps128_ps256(a.v), b.v, 1);
-}
+// A Lanes4 of the triangle's planes in both halves.
+[[gnu::always_inline]] TEXEL_STAMP_AVX2 inline __m256 bothQuads(const Lanes4& v) { return _mm256_broadcast_ps(&v.v); }
 
-// Each quad's edge function at its lane 2 plus each lane's offset, as floats times invArea:
-// Lanes4::fromInt64Below2p51's conversion (exact as doubles, one rounding to float) on four
-// int64 lanes at a time. Quad 0's lanes in the low half.
-[[gnu::always_inline]] TEXEL_STAMP_AVX2 inline __m256 pairBarycentric(int64_t e0, const int64_t offset0[4], int64_t e1,
-                                                                      const int64_t offset1[4], __m256 invArea) {
+// Each quad's edge function (e0, e1) at its lane 2 plus each lane's offset, as floats times
+// invArea: Lanes4::fromInt64Below2p51's conversion (exact as doubles, one rounding to float) on
+// four int64 lanes at a time. Quad 0's lanes in the low half.
+[[gnu::always_inline]] TEXEL_STAMP_AVX2 inline __m256 pairBarycentric(int64_t e0, int64_t e1, const int64_t offset[4],
+                                                                      __m256 invArea) {
   const __m256d magic = _mm256_set1_pd(6755399441055744.0);  // 1.5 * 2^52
   const __m256i m = _mm256_castpd_si256(magic);
-  const __m256i quad0 =
-      _mm256_add_epi64(_mm256_set1_epi64x(e0), _mm256_loadu_si256(reinterpret_cast<const __m256i*>(offset0)));
-  const __m256i quad1 =
-      _mm256_add_epi64(_mm256_set1_epi64x(e1), _mm256_loadu_si256(reinterpret_cast<const __m256i*>(offset1)));
+  const __m256i lanes = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(offset));
+  const __m256i quad0 = _mm256_add_epi64(_mm256_set1_epi64x(e0), lanes);
+  const __m256i quad1 = _mm256_add_epi64(_mm256_set1_epi64x(e1), lanes);
   const __m128 f0 = _mm256_cvtpd_ps(_mm256_sub_pd(_mm256_castsi256_pd(_mm256_add_epi64(quad0, m)), magic));
   const __m128 f1 = _mm256_cvtpd_ps(_mm256_sub_pd(_mm256_castsi256_pd(_mm256_add_epi64(quad1, m)), magic));
   return _mm256_mul_ps(_mm256_insertf128_ps(_mm256_castps128_ps256(f0), f1, 1), invArea);
@@ -92,45 +87,35 @@ template <bool kSame>
   _mm_storeu_ps(b, _mm256_extractf128_ps(v, 1));
 }
 
-// A covered quad as the walk hands it over: at (qx, qy), the edge functions e at its lane 2
-// (of the triangle whose planes and steps go with it), its covered lanes.
+// A covered quad as the walk hands it over: at (qx, qy), the edge functions e at its lane 2,
+// its covered lanes.
 struct CoveredQuad {
   int qx, qy;
   int64_t e[3];
   unsigned mask;
 };
 
-// What prepareQuadPairAvx2 may take for granted about its two quads.
-enum class QuadPairKind {
-  TwoTriangles,  // quad q of triangle q
-  OneTriangle,   // of one triangle: planes[1] and steps[1] are planes[0] and steps[0]
-  Stamp,         // of one triangle, quad 1 right of quad 0, both wholly covered: quad[1] is not read
-};
-
-// prepareQuad of two quads on AVX2, quad q of the triangle with planes[q] and steps[q]
-// (below2p51), into p[q]. Bit q of the result: prepareQuad would have returned true for quad q
-// (a lane passed the depth test, Forward), and only those quads are ready to shade.
-template <class Shader, int N, QuadPass kPass, QuadPairKind kKind>
-TEXEL_STAMP_AVX2 unsigned prepareQuadPairAvx2(const LanePlanes<N>* const planes[2], const EdgeSteps* const steps[2],
-                                              const DrawState& st, const PixelTarget& target,
-                                              const CoveredQuad quad[2], PreparedQuad<Shader, N>* p) {
+// prepareQuad of two quads of the triangle with `planes` and `steps` (below2p51) on AVX2, into
+// p[q]; kStamp: a stamp, quad 1 right of quad 0, both wholly covered (quad[1] is not read). Bit
+// q of the result: prepareQuad would have returned true for quad q (a lane passed the depth
+// test, Forward), and only those quads are ready to shade.
+template <class Shader, int N, QuadPass kPass, bool kStamp>
+TEXEL_STAMP_AVX2 unsigned prepareQuadPairAvx2(const LanePlanes<N>& planes, const EdgeSteps& steps, const DrawState& st,
+                                              const PixelTarget& target, const CoveredQuad quad[2],
+                                              PreparedQuad<Shader, N>* p) {
   static constexpr Qualifiers<typename Shader::Varyings> kQualifiers = shaderQualifiers<Shader>();
   const bool perspective = st.perspective == PerspectiveHint::Nicest;
-  constexpr bool kStamp = kKind == QuadPairKind::Stamp, kSame = kKind != QuadPairKind::TwoTriangles;
-  const LanePlanes<N>&a = *planes[0], &b = *planes[kSame ? 0 : 1];
-  const EdgeSteps &sa = *steps[0], &sb = *steps[kSame ? 0 : 1];
   const int64_t* e0 = quad[0].e;
-  const int64_t stampNext[3] = {e0[0] + 2 * sa.stepX[0], e0[1] + 2 * sa.stepX[1], e0[2] + 2 * sa.stepX[2]};
+  const int64_t stampNext[3] = {e0[0] + 2 * steps.stepX[0], e0[1] + 2 * steps.stepX[1], e0[2] + 2 * steps.stepX[2]};
   const int64_t* e1 = kStamp ? stampNext : quad[1].e;
   const int qx[2] = {quad[0].qx, kStamp ? quad[0].qx + 2 : quad[1].qx}, qy[2] = {quad[0].qy, quad[kStamp ? 0 : 1].qy};
   const unsigned mask[2] = {kStamp ? 0xfu : quad[0].mask, kStamp ? 0xfu : quad[1].mask};
   // QuadDepth::of on both quads.
-  const __m256 invArea = bothQuads<kSame>(a.invArea, b.invArea);
-  const __m256 l1 = pairBarycentric(e0[1], sa.lanes1, e1[1], sb.lanes1, invArea);
-  const __m256 l2 = pairBarycentric(e0[2], sa.lanes2, e1[2], sb.lanes2, invArea);
-  const __m256 zSum = _mm256_add_ps(
-      _mm256_add_ps(bothQuads<kSame>(a.z0, b.z0), _mm256_mul_ps(l1, bothQuads<kSame>(a.dz1, b.dz1))),
-      _mm256_mul_ps(l2, bothQuads<kSame>(a.dz2, b.dz2)));
+  const __m256 invArea = bothQuads(planes.invArea);
+  const __m256 l1 = pairBarycentric(e0[1], e1[1], steps.lanes1, invArea);
+  const __m256 l2 = pairBarycentric(e0[2], e1[2], steps.lanes2, invArea);
+  const __m256 zSum = _mm256_add_ps(_mm256_add_ps(bothQuads(planes.z0), _mm256_mul_ps(l1, bothQuads(planes.dz1))),
+                                    _mm256_mul_ps(l2, bothQuads(planes.dz2)));
   const __m256 z = _mm256_min_ps(_mm256_max_ps(zSum, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));  // clamp01
   const __m256 l0 = _mm256_sub_ps(_mm256_sub_ps(_mm256_set1_ps(1.0f), l1), l2);
   for (int q = 0; q < 2; ++q) {
@@ -150,9 +135,9 @@ TEXEL_STAMP_AVX2 unsigned prepareQuadPairAvx2(const LanePlanes<N>* const planes[
       p[1].live &= passes >> 4;
     }
   }
-  const __m256 p0 = _mm256_mul_ps(l0, bothQuads<kSame>(a.invW0, b.invW0));
-  const __m256 p1 = _mm256_mul_ps(l1, bothQuads<kSame>(a.invW1, b.invW1));
-  const __m256 p2 = _mm256_mul_ps(l2, bothQuads<kSame>(a.invW2, b.invW2));
+  const __m256 p0 = _mm256_mul_ps(l0, bothQuads(planes.invW0));
+  const __m256 p1 = _mm256_mul_ps(l1, bothQuads(planes.invW1));
+  const __m256 p2 = _mm256_mul_ps(l2, bothQuads(planes.invW2));
   const __m256 sum = _mm256_add_ps(_mm256_add_ps(p0, p1), p2);
   // Eq. 14.9's perspective-correct barycentrics where 1/w is finite, as prepareQuad.
   const __m256 finite = _mm256_and_ps(_mm256_cmp_ps(sum, _mm256_setzero_ps(), _CMP_GT_OQ),
@@ -163,11 +148,11 @@ TEXEL_STAMP_AVX2 unsigned prepareQuadPairAvx2(const LanePlanes<N>* const planes[
   storeHalves(sum, p[0].oneOverW, p[1].oneOverW);
   for (int k = 0; k < N; ++k) {
     const Qualifier qualifier = kQualifiers[size_t(k)];
-    __m256 v = bothQuads<kSame>(a.a0[k], b.a0[k]);
+    __m256 v = bothQuads(planes.a0[k]);
     if (qualifier != Qualifier::Flat) {
       const bool smooth = qualifier == Qualifier::Smooth && perspective;
-      v = _mm256_add_ps(_mm256_add_ps(v, _mm256_mul_ps(smooth ? b1 : l1, bothQuads<kSame>(a.d1[k], b.d1[k]))),
-                        _mm256_mul_ps(smooth ? b2 : l2, bothQuads<kSame>(a.d2[k], b.d2[k])));
+      v = _mm256_add_ps(_mm256_add_ps(v, _mm256_mul_ps(smooth ? b1 : l1, bothQuads(planes.d1[k]))),
+                        _mm256_mul_ps(smooth ? b2 : l2, bothQuads(planes.d2[k])));
     }
     storeHalves(v, reinterpret_cast<float*>(&p[0].varyingLanes[k]), reinterpret_cast<float*>(&p[1].varyingLanes[k]));
   }
@@ -178,39 +163,36 @@ TEXEL_STAMP_AVX2 unsigned prepareQuadPairAvx2(const LanePlanes<N>* const planes[
 
 #endif
 
-// prepareQuad of two covered quads, quad q of the triangle with planes[q] and steps[q], into
-// p[q]: on AVX2 at once, else one by one. Bit q of the result: quad q is ready to shade
-// (prepareQuad returned true for it). kKind: OneTriangle where both are of one triangle.
-template <class Shader, int N, QuadPass kPass = QuadPass::Forward, QuadPairKind kKind = QuadPairKind::TwoTriangles>
-unsigned prepareQuadPair(const LanePlanes<N>* const planes[2], const EdgeSteps* const steps[2], const DrawState& st,
+// prepareQuad of two covered quads of the triangle with `planes` and `steps`, into p[0] and
+// p[1]: on AVX2 at once, else one by one. Bit q of the result: quad q is ready to shade
+// (prepareQuad returned true for it).
+template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
+unsigned prepareQuadPair(const LanePlanes<N>& planes, const EdgeSteps& steps, const DrawState& st,
                          const PixelTarget& target, const CoveredQuad quad[2], PreparedQuad<Shader, N>* p) {
-  static_assert(kKind != QuadPairKind::Stamp, "a stamp is prepareStamp's");
 #if defined(__x86_64__)
   if constexpr (ReadsVaryingsAcrossLanes<Shader>) {
-    if (steps[0]->below2p51 && steps[1]->below2p51 && simd::active() >= simd::Level::AVX2)
-      return prepareQuadPairAvx2<Shader, N, kPass, kKind>(planes, steps, st, target, quad, p);
+    if (steps.below2p51 && simd::active() >= simd::Level::AVX2)
+      return prepareQuadPairAvx2<Shader, N, kPass, false>(planes, steps, st, target, quad, p);
   }
 #endif
   unsigned ready = 0;
   for (int q = 0; q < 2; ++q)
-    if (prepareQuad<Shader, N, kPass>(*planes[q], st, target, quad[q].qx, quad[q].qy, quad[q].e, *steps[q],
-                                      quad[q].mask, p[q]))
+    if (prepareQuad<Shader, N, kPass>(planes, st, target, quad[q].qx, quad[q].qy, quad[q].e, steps, quad[q].mask,
+                                      p[q]))
       ready |= 1u << q;
   return ready;
 }
 
-// prepareQuadPair of a stamp's two quads of one triangle, both wholly covered: p[0] at (qx, qy),
-// whose lane 2 has the edge functions e, and p[1] at (qx + 2, qy).
+// prepareQuadPair of a stamp's two quads, both wholly covered: p[0] at (qx, qy), whose lane 2
+// has the edge functions e, and p[1] at (qx + 2, qy).
 template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
 unsigned prepareStamp(const LanePlanes<N>& planes, const DrawState& st, const PixelTarget& target, int qx, int qy,
                       const int64_t e[3], const EdgeSteps& steps, PreparedQuad<Shader, N>* p) {
-  const LanePlanes<N>* const both[2] = {&planes, &planes};
-  const EdgeSteps* const bothSteps[2] = {&steps, &steps};
 #if defined(__x86_64__)
   if constexpr (ReadsVaryingsAcrossLanes<Shader>) {
     if (steps.below2p51 && simd::active() >= simd::Level::AVX2) {
       const CoveredQuad first[2] = {{qx, qy, {e[0], e[1], e[2]}, 0xfu}, {}};
-      return prepareQuadPairAvx2<Shader, N, kPass, QuadPairKind::Stamp>(both, bothSteps, st, target, first, p);
+      return prepareQuadPairAvx2<Shader, N, kPass, true>(planes, steps, st, target, first, p);
     }
   }
 #endif
@@ -219,7 +201,7 @@ unsigned prepareStamp(const LanePlanes<N>& planes, const DrawState& st, const Pi
                                 qy,
                                 {e[0] + 2 * steps.stepX[0], e[1] + 2 * steps.stepX[1], e[2] + 2 * steps.stepX[2]},
                                 0xfu}};
-  return prepareQuadPair<Shader, N, kPass>(both, bothSteps, st, target, quad, p);
+  return prepareQuadPair<Shader, N, kPass>(planes, steps, st, target, quad, p);
 }
 
 }  // namespace texel::raster
