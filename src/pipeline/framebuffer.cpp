@@ -6,6 +6,11 @@
 #include <utility>
 
 #include "texel/error.hpp"
+#include "texel/pipeline/simd.hpp"
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace texel {
 
@@ -46,6 +51,32 @@ Image Framebuffer::toImage() const {
     }
   }
   return image;
+}
+
+#if defined(__x86_64__)
+namespace {
+__attribute__((target("avx2"))) void packRGBA8PairAvx2(const vec4 c[8], uint32_t out[8]) {
+  __m256i i[4];  // colours 2 k and 2 k + 1
+  for (int k = 0; k < 4; ++k) {
+    const __m256 v =
+        _mm256_min_ps(_mm256_max_ps(_mm256_loadu_ps(&c[2 * k].r), _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
+    i[k] = _mm256_cvtps_epi32(_mm256_mul_ps(v, _mm256_set1_ps(255.0f)));
+  }
+  // Packed within each 128-bit half: the low half holds colours 0 2 4 6, the high 1 3 5 7.
+  const __m256i bytes =
+      _mm256_packus_epi16(_mm256_packs_epi32(i[0], i[1]), _mm256_packs_epi32(i[2], i[3]));
+  const __m256i ordered = _mm256_permutevar8x32_epi32(bytes, _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), ordered);
+}
+}  // namespace
+#endif
+
+void packRGBA8Pair(const vec4 c[8], uint32_t out[8]) {
+#if defined(__x86_64__)
+  if (simd::active() >= simd::Level::AVX2) return packRGBA8PairAvx2(c, out);
+#endif
+  packRGBA8(c, out);
+  packRGBA8(c + 4, out + 4);
 }
 
 }  // namespace texel

@@ -1,6 +1,12 @@
 // Framebuffer: storage in GL's row order (row 0 = bottom), toImage() flipping to a file's
-// order (PNG row 0 = GL row H-1), the deferred clears, the UNORM packing, and the size limits.
+// order (PNG row 0 = GL row H-1), the deferred clears, the UNORM packing (a pair of quads' colours
+// at once too), and the size limits.
+#include <cmath>
+#include <iterator>
+#include <random>
+
 #include "test_raster_helpers.hpp"
+#include "texel/pipeline/simd.hpp"
 
 namespace rt {
 namespace {
@@ -82,6 +88,30 @@ TEST(Framebuffer, ClearsAndPacking) {
   EXPECT_EQ(toUnorm8(0.5f), 128) << "127.5 -> 128 (half up and half even agree)";
   EXPECT_EQ(toUnorm8(0.49f / 255.0f), 0);
   EXPECT_EQ(toUnorm8(0.51f / 255.0f), 1);
+}
+
+// packRGBA8Pair (a pair of quads' eight colours; AVX2 where the CPU has it) gives each colour
+// packRGBA8's bytes, in order, on every SIMD level: ties of c * 255 to even, clamps, NaN to 0.
+TEST(Framebuffer, PackingAPairOfQuadsIsPackingEachColour) {
+  const simd::Level saved = simd::active();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-0.25f, 1.25f);
+  const float special[] = {0.5f / 255.0f, 1.5f / 255.0f, 2.5f / 255.0f, 254.5f / 255.0f, -0.0f, 1.0f,
+                           std::nanf(""), -1.0e30f, 1.0e30f};
+  for (simd::Level level : {simd::Level::Scalar, simd::Level::AVX2, simd::Level::AVX512}) {
+    if (int(level) > int(simd::supported())) continue;
+    simd::setLevel(level);
+    for (int n = 0; n < 2000; ++n) {
+      vec4 c[8];
+      for (vec4& v : c)
+        for (int k = 0; k < 4; ++k) v[k] = n % 4 == 0 ? special[rng() % std::size(special)] : u(rng);
+      uint32_t packed[8];
+      packRGBA8Pair(c, packed);
+      for (int l = 0; l < 8; ++l)
+        ASSERT_EQ(packed[l], packRGBA8(c[l])) << "colour " << l << " on " << simd::name(level);
+    }
+  }
+  simd::setLevel(saved);
 }
 
 TEST(Framebuffer, ToImageRowZeroIsTheTopRow) {

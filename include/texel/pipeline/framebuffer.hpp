@@ -57,6 +57,9 @@ inline void packRGBA8(const vec4 c[4], uint32_t out[4]) {
   for (int l = 0; l < 4; ++l) out[l] = packRGBA8(c[l]);
 #endif
 }
+// packRGBA8 of eight colours (a pair of quads' lanes): on AVX2 two colours to a register, the
+// same clamp, product and rounding; else two packRGBA8 of four.
+void packRGBA8Pair(const vec4 c[8], uint32_t out[8]);
 inline vec4 unpackRGBA8(uint32_t p) {
   return vec4(float(p & 0xff), float((p >> 8) & 0xff), float((p >> 16) & 0xff), float(p >> 24)) *
          (1.0f / 255.0f);

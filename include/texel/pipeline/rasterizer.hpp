@@ -410,6 +410,26 @@ void writeQuad(const DrawState& st, const PreparedQuad<Shader, N>& p, const vec4
   writeLanes(p.px.color, packed, written);
 }
 
+// writeQuad of two shaded quads, p[0] and p[1] (colours 4 q .. 4 q + 3 and discarded[q] quad
+// q's): without blending, their eight colours packed at once (packRGBA8Pair).
+template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
+void writeQuadPair(const DrawState& st, const PreparedQuad<Shader, N>* p, const vec4 colors[8],
+                   const unsigned discarded[2]) {
+  if (st.blend.enabled || !st.colorWrite) {
+    writeQuad<Shader, N, kPass>(st, p[0], colors, discarded[0]);
+    writeQuad<Shader, N, kPass>(st, p[1], colors + 4, discarded[1]);
+    return;
+  }
+  uint32_t packed[8];
+  packRGBA8Pair(colors, packed);
+  for (int q = 0; q < 2; ++q) {
+    const unsigned written = p[q].live & ~discarded[q];
+    if (!written) continue;
+    if (kPass == QuadPass::Forward && st.depth.test && st.depth.write) writeLanes(p[q].px.depth, p[q].z, written);
+    writeLanes(p[q].px.color, packed + 4 * q, written);
+  }
+}
+
 // A prepared quad's colours before its shader runs: 0 in the lanes that do not run (the
 // shader writes only the running ones; packRGBA8 converts all four), nothing written for a
 // whole quad. (Zeroing a batch's 256 bytes of colours, which GCC does with rep stos, cost
@@ -489,7 +509,9 @@ struct QuadBatch {
       Shader::fragmentQuad(u, q, colors + 4 * k);
       discarded[k] = q.discarded;
     }
-    for (int i = 0; i < count; ++i) writeQuad<Shader, N, kPass>(st, quads[i], colors + 4 * i, discarded[i]);
+    int i = 0;
+    for (; i + 2 <= count; i += 2) writeQuadPair<Shader, N, kPass>(st, quads + i, colors + 4 * i, discarded + i);
+    if (i < count) writeQuad<Shader, N, kPass>(st, quads[i], colors + 4 * i, discarded[i]);
     count = 0;
   }
 };
@@ -504,8 +526,8 @@ void shadePreparedPair(const setup::Triangle<N>& t, const DrawState& st, const t
   clearIdleColors(p[0], colors);
   clearIdleColors(p[1], colors + 4);
   Shader::fragmentQuadPair(u, pair, colors);
-  writeQuad<Shader, N>(st, p[0], colors, pair.quad[0].discarded);
-  writeQuad<Shader, N>(st, p[1], colors + 4, pair.quad[1].discarded);
+  const unsigned discarded[2] = {pair.quad[0].discarded, pair.quad[1].discarded};
+  writeQuadPair<Shader, N>(st, p, colors, discarded);
 }
 
 // Interpolates, tests and shades one quad whose lanes in `mask` are covered; e holds the
