@@ -368,7 +368,7 @@ bool prepareQuad(const LanePlanes<N>& planes, const DrawState& st, const PixelTa
 
 }  // namespace texel::raster
 
-#include "texel/pipeline/stamp_prepare.hpp"  // prepareStamp: prepareQuad for a 4x2 stamp
+#include "texel/pipeline/stamp_prepare.hpp"  // prepareQuadPair, prepareStamp: prepareQuad for two quads
 
 namespace texel::raster {
 
@@ -703,7 +703,8 @@ inline constexpr int kLargeTriangle = 1024;
 // Rasterizes the triangle over the tile: every covered quad interpolated, depth-tested,
 // shaded and written in turn — or, for a shader with a pair form, in batches shaded two quads
 // at a time (the quads of one triangle share no pixel, so one's depth write cannot change
-// another's test).
+// another's test), prepared two at a time too (stamp_prepare.hpp: a large triangle's stamps,
+// a small one's quads as they come).
 template <class Shader, int N>
 void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const DrawState& st,
                        const typename Shader::Uniforms& u, const PixelTarget& target) {
