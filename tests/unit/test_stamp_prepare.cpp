@@ -158,6 +158,28 @@ struct Buffers {
   PixelTarget target{color.data(), depth.data(), size_t(kW), 0, 0, kH - 1};
 };
 
+// Case n: a random triangle (its vertices kept: the flat varyings are read from the last), the
+// draw state and tile of stateOf and kTiles, the stored depths of storeDepths, the planes and
+// steps. False where the triangle has no area.
+struct Case {
+  Vertex v[3];
+  setup::Triangle<kN> t;
+  DrawState st;
+  TileRect r;
+  LanePlanes<kN> planes;
+  EdgeSteps steps;
+
+  bool make(std::mt19937& rng, int n, Buffers& b) {
+    if (!randomTriangle(rng, v, t)) return false;
+    st = stateOf(n);
+    r = kTiles[size_t(n) % 3];
+    storeDepths(rng, n, t, r, b.target, b.depth);
+    planes = LanePlanes<kN>::of<StampShader>(t);
+    steps = EdgeSteps::of(t);
+    return true;
+  }
+};
+
 TEST(StampPrepare, StampsAreTwoPreparedQuadsForEveryDepthFunctionAndHint) {
   if (simd::supported() < simd::Level::AVX2) GTEST_SKIP() << "no AVX2 on this CPU";
   LevelGuard guard;
@@ -165,16 +187,11 @@ TEST(StampPrepare, StampsAreTwoPreparedQuadsForEveryDepthFunctionAndHint) {
   Buffers b;
   int stamps = 0, partial = 0;
   for (int n = 0; n < 160; ++n) {
-    Vertex v[3];
-    setup::Triangle<kN> t;
-    if (!randomTriangle(rng, v, t)) continue;
-    const DrawState st = stateOf(n);
-    const TileRect& r = kTiles[size_t(n) % 3];
-    storeDepths(rng, n, t, r, b.target, b.depth);
-    const LanePlanes<kN> planes = LanePlanes<kN>::of<StampShader>(t);
-    const EdgeSteps steps = EdgeSteps::of(t);
+    Case c;
+    if (!c.make(rng, n, b)) continue;
+    const auto& [planes, steps, st] = std::tie(c.planes, c.steps, c.st);
     forEachCoveredQuad(
-        t, steps, r, [](int, int, const int64_t*, unsigned) {},
+        c.t, steps, c.r, [](int, int, const int64_t*, unsigned) {},
         [&](int qx, int qy, const int64_t e[3]) {
           Prepared stamp[2], quads[2];
           simd::setLevel(simd::Level::AVX2);
@@ -209,16 +226,11 @@ TEST(StampPrepare, PairsOfQuadsAreTwoPreparedQuads) {
   Buffers b;
   int pairs = 0, partial = 0;
   for (int n = 0; n < 240; ++n) {
-    Vertex v[3];
-    setup::Triangle<kN> t;
-    if (!randomTriangle(rng, v, t)) continue;
-    const DrawState st = stateOf(n);
-    const TileRect& r = kTiles[size_t(n) % 3];
-    storeDepths(rng, n, t, r, b.target, b.depth);
-    const LanePlanes<kN> planes = LanePlanes<kN>::of<StampShader>(t);
-    const EdgeSteps steps = EdgeSteps::of(t);
+    Case c;
+    if (!c.make(rng, n, b)) continue;
+    const auto& [planes, steps, st] = std::tie(c.planes, c.steps, c.st);
     // The covered quads two at a time, as rasterizeTriangle takes a small triangle's.
-    const std::vector<CoveredQuad> quads = coveredQuads(t, steps, r);
+    const std::vector<CoveredQuad> quads = coveredQuads(c.t, steps, c.r);
     for (size_t k = 0; k + 1 < quads.size(); k += 2, ++pairs) {
       Prepared pair[2], twoQuads[2];
       simd::setLevel(simd::Level::AVX2);
