@@ -1,6 +1,7 @@
 // Google Benchmark suite of texel's hot kernels: the edge walk (rasterizer), triangle
-// set-up, hidden-surface removal's depth pass, the vertex stage, and the sampler per filter mode and format, each on the SIMD
-// level TEXEL_SIMD selects (the default: the best the CPU has).
+// set-up, hidden-surface removal's depth pass, a quad's preparation (one, two or a stamp at a
+// time), the vertex stage, and the sampler per filter mode and format, each on the SIMD level
+// TEXEL_SIMD selects (the default: the best the CPU has).
 //
 //   build/bin/texel_benchmarks [--benchmark_filter=Sample]
 // Figures, not tests: nothing here fails because the machine is slow.
@@ -113,6 +114,79 @@ void BM_DepthPass(benchmark::State& state) {
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(bin.size()));  // triangles
 }
 BENCHMARK(BM_DepthPass)->Arg(0)->Arg(1);
+
+// --- a quad's preparation: interpolation and depth test (rasterizer.hpp, stamp_prepare.hpp) ----
+// A shader whose quad form reads its varyings across the lanes (so that pairs take AVX2), with
+// `plane`'s two varyings and Blinn bump's eleven.
+template <int N>
+struct AcrossLanes {
+  struct Uniforms {};
+  struct Varyings {
+    float v[N];
+  };
+  static constexpr bool varyingsAcrossLanes = true;
+  static vec4 fragment(const Uniforms&, Fragment<Varyings>&) { return vec4(1.0f); }
+  static void fragmentQuad(const Uniforms&, QuadFragment<Varyings>&, vec4[4]) {}
+};
+// Every quad of a 64x64 tile wholly inside one triangle, depth-tested (GL_LESS) and
+// interpolated with perspective: Arg 0 one quad at a time (prepareQuad), 1 two at a time
+// (prepareQuadPair: AVX2 where the CPU has it), 2 as stamps (prepareStamp); Arg 1: N.
+template <int N>
+void prepareTile(benchmark::State& state) {
+  using Shader = AcrossLanes<N>;
+  float varyings[3][N];
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < N; ++k) varyings[i][k] = float(i + k);
+  const setup::WindowVertex v[3] = {{-10.0f, -10.0f, 0.2f, 1.0f, varyings[0]},
+                                    {200.0f, -10.0f, 0.4f, 0.5f, varyings[1]},
+                                    {-10.0f, 200.0f, 0.6f, 0.25f, varyings[2]}};
+  setup::Triangle<N> t{};
+  if (setup::triangle<N>(v[0], v[1], v[2], varyings[2], CullFace::None, FrontFace::CCW, 0, 0, 64, 64, t) !=
+      setup::Result::Kept) {
+    state.SkipWithError("the triangle was not kept");
+    return;
+  }
+  const raster::LanePlanes<N> planes = raster::LanePlanes<N>::template of<Shader>(t);
+  const raster::EdgeSteps steps = raster::EdgeSteps::of(t);
+  std::vector<float> depth(64 * 64, 1.0f);
+  std::vector<uint32_t> color(64 * 64);
+  const raster::PixelTarget target{color.data(), depth.data(), 64, 0, 0, 63};
+  const raster::TileRect r{0, 0, 64, 64};
+  DrawState st;
+  st.depth = {true, DepthFunc::Less, false};
+  raster::PreparedQuad<Shader, N> p[2];
+  raster::CoveredQuad covered[2];
+  unsigned live = 0;
+  const int form = int(state.range(0));
+  for (auto _ : state) {
+    int waiting = 0;
+    auto quad = [&](int qx, int qy, const int64_t e[3], unsigned mask) {
+      if (form == 0) {
+        live += raster::prepareQuad<Shader, N>(planes, st, target, qx, qy, e, steps, mask, p[0]) ? p[0].live : 0;
+        return;
+      }
+      covered[waiting++] = {qx, qy, {e[0], e[1], e[2]}, mask};
+      if (waiting < 2) return;
+      waiting = 0;
+      live += raster::prepareQuadPair<Shader, N>(planes, steps, st, target, covered, p) ? p[1].live : 0;
+    };
+    if (form == 2) {
+      raster::forEachCoveredQuad(t, steps, r, quad, [&](int qx, int qy, const int64_t e[3]) {
+        live += raster::prepareStamp<Shader, N>(planes, st, target, qx, qy, e, steps, p) ? p[1].live : 0;
+        return true;
+      });
+    } else {
+      raster::forEachCoveredQuad(t, steps, r, quad);
+    }
+  }
+  benchmark::DoNotOptimize(live);
+  state.SetItemsProcessed(int64_t(state.iterations()) * 32 * 32);  // quads
+}
+void BM_PrepareQuads(benchmark::State& state) {
+  if (state.range(1) == 2) return prepareTile<2>(state);
+  prepareTile<11>(state);
+}
+BENCHMARK(BM_PrepareQuads)->ArgsProduct({{0, 1, 2}, {2, 11}});
 
 // --- the vertex stage: fetch (float attributes) and a transform ----------------------------
 void BM_VertexStage(benchmark::State& state) {
