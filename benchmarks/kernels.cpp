@@ -183,10 +183,14 @@ void prepareTile(benchmark::State& state) {
   state.SetItemsProcessed(int64_t(state.iterations()) * 32 * 32);  // quads
 }
 void BM_PrepareQuads(benchmark::State& state) {
-  if (state.range(1) == 2) return prepareTile<2>(state);
-  prepareTile<11>(state);
+  switch (state.range(1)) {
+    case 2: return prepareTile<2>(state);
+    case 3: return prepareTile<3>(state);
+    case 6: return prepareTile<6>(state);
+    default: return prepareTile<11>(state);
+  }
 }
-BENCHMARK(BM_PrepareQuads)->ArgsProduct({{0, 1, 2}, {2, 11}});
+BENCHMARK(BM_PrepareQuads)->ArgsProduct({{0, 1, 2}, {2, 3, 6, 11}});
 
 // --- the vertex stage: fetch (float attributes) and a transform ----------------------------
 void BM_VertexStage(benchmark::State& state) {
