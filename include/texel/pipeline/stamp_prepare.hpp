@@ -4,8 +4,8 @@
 // rasterizer.hpp, which includes it after prepareQuad.
 //
 // The walk (forEachCoveredQuad) hands over a stamp where both quads lie wholly inside the
-// triangle and the tile; the small triangles' quads are taken two at a time as they come (prepareQuadPair).
-// Each lane's barycentrics, depth, depth test, 1/w and varyings are the IEEE operations
+// triangle and the tile; the small triangles' quads are taken two at a time as they come
+// (prepareQuadPair). Each lane's barycentrics, depth, depth test, 1/w and varyings are the IEEE operations
 // prepareQuad performs, in its order (no multiply-add is fused: the target is AVX2 without
 // FMA), so both quads come out bit for bit as two prepareQuad calls make them; without AVX2
 // (simd.hpp), for a shader that reads a lane's struct, or for an edge function beyond 2^51,
@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 
 #include "texel/pipeline/simd.hpp"  // rasterizer.hpp's own includes before it
 
@@ -21,6 +22,14 @@
 #endif
 
 namespace texel::raster {
+
+// A covered quad as the walk hands it over: at (qx, qy), the edge functions e at its lane 2,
+// its covered lanes.
+struct CoveredQuad {
+  int qx, qy;
+  int64_t e[3];
+  unsigned mask;
+};
 
 #if defined(__x86_64__)
 
@@ -66,9 +75,12 @@ namespace texel::raster {
 // bottom one; the lanes outside `mask` 0 and not read (a masked load: a partial quad's pixels
 // may lie past the buffer's end).
 [[gnu::always_inline]] TEXEL_STAMP_AVX2 inline __m128 storedDepths(const QuadPixels& px, unsigned mask) {
-  if (mask == 0xfu)
-    return _mm_castpd_ps(_mm_loadh_pd(_mm_load_sd(reinterpret_cast<const double*>(px.depth[0])),
-                                      reinterpret_cast<const double*>(px.depth[1])));
+  if (mask == 0xfu) {  // each row's two pixels as one 8-byte value (4-byte aligned: by memcpy)
+    double top, bottom;
+    std::memcpy(&top, px.depth[0], sizeof top);
+    std::memcpy(&bottom, px.depth[1], sizeof bottom);
+    return _mm_castpd_ps(_mm_setr_pd(top, bottom));
+  }
   auto laneMask = [](unsigned two) {  // a row's two lanes
     return _mm_setr_epi32(two & 1u ? -1 : 0, two & 2u ? -1 : 0, 0, 0);
   };
@@ -86,14 +98,6 @@ namespace texel::raster {
   _mm_storeu_ps(a, _mm256_castps256_ps128(v));
   _mm_storeu_ps(b, _mm256_extractf128_ps(v, 1));
 }
-
-// A covered quad as the walk hands it over: at (qx, qy), the edge functions e at its lane 2,
-// its covered lanes.
-struct CoveredQuad {
-  int qx, qy;
-  int64_t e[3];
-  unsigned mask;
-};
 
 // prepareQuad of two quads of the triangle with `planes` and `steps` (below2p51) on AVX2, into
 // p[q]; kStamp: a stamp, quad 1 right of quad 0, both wholly covered (quad[1] is not read). Bit
