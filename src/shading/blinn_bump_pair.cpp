@@ -45,16 +45,37 @@ using namespace lanes8;
   return minOf(_mm256_add_ps(_mm256_mul_ps(splat8(base), light), s), splat8(1.0f));
 }
 
-TEXEL_AVX2 void litAvx2(const BlinnBumpPairInputs& in, unsigned lanes, vec4 color[8]) {
+// Vector k's three rows in a frame's array, and back.
+[[gnu::always_inline]] TEXEL_AVX2 inline void store3(const Vec3x8& v, float* rows) {
+  _mm256_store_ps(rows, v.x);
+  _mm256_store_ps(rows + 8, v.y);
+  _mm256_store_ps(rows + 16, v.z);
+}
+[[gnu::always_inline]] TEXEL_AVX2 inline Vec3x8 load3(const float* rows) {
+  return {_mm256_load_ps(rows), _mm256_load_ps(rows + 8), _mm256_load_ps(rows + 16)};
+}
+
+// litTerms' operations that need no height, in its order.
+TEXEL_AVX2 void frameAvx2(const BlinnBumpPairInputs& in, BlinnBumpPairFrame& frame) {
+  const Vec3x8 N = normalize(vec3x8(in.varyings, in.normalW)), t = vec3x8(in.varyings, in.tangentW);
+  const Vec3x8 T = normalize(sub(t, scale(N, dot(N, t))));  // Gram-Schmidt
+  const Vec3x8 P = vec3x8(in.varyings, in.posW);
+  const Vec3x8 L = normalize(sub(splat8(in.light), P)), V = normalize(sub(splat8(in.eye), P));
+  store3(T, frame.T);
+  store3(cross(T, N), frame.B);
+  store3(N, frame.N);
+  store3(L, frame.L);
+  store3(normalize(add(L, V)), frame.H);
+}
+
+TEXEL_AVX2 void litAvx2(const BlinnBumpPairInputs& in, const BlinnBumpPairFrame& frame, unsigned lanes,
+                        vec4 color[8]) {
   // litTerms: the perturbed normal N' and the terms.
   const __m256 r0 = red8(in.heights), du = _mm256_sub_ps(red8(in.heights + 8), r0),
                dv = _mm256_sub_ps(red8(in.heights + 16), r0), zero = _mm256_setzero_ps(), one = splat8(1.0f);
-  const Vec3x8 N = normalize(vec3x8(in.varyings, in.normalW)), t = vec3x8(in.varyings, in.tangentW);
-  const Vec3x8 T = normalize(sub(t, scale(N, dot(N, t))));  // Gram-Schmidt
-  const Vec3x8 Np = normalize(sub(N, scale(add(scale(T, du), scale(cross(T, N), dv)), splat8(in.strength))));
-  const Vec3x8 P = vec3x8(in.varyings, in.posW);
-  const Vec3x8 L = normalize(sub(splat8(in.light), P)), V = normalize(sub(splat8(in.eye), P));
-  const __m256 diff = maxOf(dot(Np, L), zero), nh = maxOf(dot(Np, normalize(add(L, V))), zero);
+  const Vec3x8 Np = normalize(sub(load3(frame.N), scale(add(scale(load3(frame.T), du), scale(load3(frame.B), dv)),
+                                                        splat8(in.strength))));
+  const __m256 diff = maxOf(dot(Np, load3(frame.L)), zero), nh = maxOf(dot(Np, load3(frame.H)), zero);
   // specularPow: whole exponents on the eight lanes, any other by std::pow lane by lane.
   __m256 spec;
   if (isWholePowExponent(in.shininess)) {
@@ -84,15 +105,22 @@ TEXEL_AVX2 void litAvx2(const BlinnBumpPairInputs& in, unsigned lanes, vec4 colo
 
 }  // namespace
 
-bool blinnBumpLitPair(const BlinnBumpPairInputs& in, unsigned lanes, vec4 color[8]) {
+bool blinnBumpFramePair(const BlinnBumpPairInputs& in, BlinnBumpPairFrame& frame) {
   if (simd::active() < simd::Level::AVX2) return false;
-  litAvx2(in, lanes, color);
+  frameAvx2(in, frame);
   return true;
+}
+
+void blinnBumpLitPair(const BlinnBumpPairInputs& in, const BlinnBumpPairFrame& frame, unsigned lanes, vec4 color[8]) {
+  litAvx2(in, frame, lanes, color);
 }
 
 #else
 
-bool blinnBumpLitPair(const BlinnBumpPairInputs&, unsigned, vec4[8]) { return false; }
+bool blinnBumpFramePair(const BlinnBumpPairInputs&, BlinnBumpPairFrame&) { return false; }
+
+// Only called after blinnBumpFramePair returned true, which it never does here.
+void blinnBumpLitPair(const BlinnBumpPairInputs&, const BlinnBumpPairFrame&, unsigned, vec4[8]) {}
 
 #endif
 

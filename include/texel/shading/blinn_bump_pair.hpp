@@ -26,10 +26,21 @@ struct BlinnBumpPairInputs {
   float ambient, diffuse, specular, shininess;
 };
 
-// BlinnBump's colour of each pair lane in `lanes` (bit 4 q + l) into color: its terms
-// max(N'.L, 0) and max(N'.H, 0) (litTerms), the specular power (specularPow) and the clamped
-// colour (litColor). Returns false, writing nothing, where the active SIMD level is below
-// AVX2 (the caller then takes the four-lane functions).
-bool blinnBumpLitPair(const BlinnBumpPairInputs& in, unsigned lanes, vec4 color[8]);
+// What of litTerms needs no height, per pair lane (float 8 k + lane of each row k = x, y, z):
+// the tangent frame T, B = cross(T, N), N, and the light's directions L and H.
+struct BlinnBumpPairFrame {
+  alignas(32) float T[24], B[24], N[24], L[24], H[24];
+};
+
+// The frame of each pair lane, from the varyings alone: to be called before the height
+// lookups, so that the CPU computes its five normalizations while the lookups run. Returns
+// false, writing nothing, where the active SIMD level is below AVX2 (the caller then takes the
+// four-lane functions).
+bool blinnBumpFramePair(const BlinnBumpPairInputs& in, BlinnBumpPairFrame& frame);
+
+// BlinnBump's colour of each pair lane in `lanes` (bit 4 q + l) into color, from its frame
+// (blinnBumpFramePair's, which returned true) and heights: its terms max(N'.L, 0) and
+// max(N'.H, 0) (litTerms), the specular power (specularPow) and the clamped colour (litColor).
+void blinnBumpLitPair(const BlinnBumpPairInputs& in, const BlinnBumpPairFrame& frame, unsigned lanes, vec4 color[8]);
 
 }  // namespace texel::shaders

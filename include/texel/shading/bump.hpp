@@ -76,8 +76,6 @@ struct BlinnBump {
       const int l = std::countr_zero(idle);
       heights[l] = heights[8 + l] = heights[16 + l] = vec4(0.0f);
     }
-    textureQuads(*u.height, u.sampler, at, 4, 0.0f, heights, lanes | lanes << 8);
-    textureQuads(*u.height, u.sampler, at + 16, 2, 0.0f, heights + 16, lanes);
     const BlinnBumpPairInputs in{{reinterpret_cast<const float*>(p.quad[0].varyingLanes),
                                   reinterpret_cast<const float*>(p.quad[1].varyingLanes)},
                                  int(offsetof(Varyings, posW) / sizeof(float)),
@@ -92,7 +90,14 @@ struct BlinnBump {
                                  u.diffuse,
                                  u.specular,
                                  u.shininess};
-    if (blinnBumpLitPair(in, lanes, color)) return;  // both quads' eight lanes at once (AVX2)
+    BlinnBumpPairFrame frame;
+    const bool eightLanes = blinnBumpFramePair(in, frame);  // before the lookups, which it overlaps
+    textureQuads(*u.height, u.sampler, at, 4, 0.0f, heights, lanes | lanes << 8);
+    textureQuads(*u.height, u.sampler, at + 16, 2, 0.0f, heights + 16, lanes);
+    if (eightLanes) {  // both quads' eight lanes at once (AVX2)
+      blinnBumpLitPair(in, frame, lanes, color);
+      return;
+    }
     const QuadTerms t[2] = {litTerms(u, p.quad[0], heights, heights + 8, heights + 16),
                             litTerms(u, p.quad[1], heights + 4, heights + 12, heights + 20)};
     const std::array<Lanes4, 2> spec = specularPow(std::array<Lanes4, 2>{t[0].nh, t[1].nh}, u.shininess, lanes);
