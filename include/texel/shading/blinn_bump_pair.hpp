@@ -9,6 +9,10 @@
 // register halve those instructions. Each lane's operations are BlinnBump::litTerms's,
 // specularPow's and litColor's, in their order (lane_vec.hpp's dot, cross and normalize),
 // with no multiply-add fused, so every lane gets the four-lane code's bits.
+//
+// They come in two steps: the five normalizations that need no height (the frame) before the
+// pair's height lookups, so that their chain of square roots and divisions runs while the
+// lookups do, and the perturbed normal, the terms and the colour after.
 #pragma once
 
 #include "texel/math.hpp"
