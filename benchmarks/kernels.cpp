@@ -299,17 +299,20 @@ void BM_Sample2DWrap(benchmark::State& state) {
 }
 BENCHMARK(BM_Sample2DWrap)->ArgsProduct({{0, 1, 2, 3}, {0, 1}, {0, 1}});
 
-// Trilinear RGBA8 quads of BM_Sample2D's plane one at a time (arg 0) and two at a time (arg 1,
-// textureQuadPair: both quads' sixteen footprints in one AVX-512 kernel).
+// RGBA8 quads of BM_Sample2D's plane one at a time (arg 0 = 0) and two at a time (1,
+// textureQuadPair: both quads' lookups in one AVX-512 kernel), with GL_NEAREST, GL_LINEAR or
+// trilinear filtering (arg 1, as BM_Sample2D's arg 0).
 void BM_Sample2DPair(benchmark::State& state) {
   const Texture2D tex = makeTexture(InternalFormat::RGBA8);
-  const SamplerState s = makeSampler(2);
+  const int filter = int(state.range(1));
+  const SamplerState s = makeSampler(filter);
   lookUpQuads(
       state, tex, s, vec2(0.011f, 0.004f), vec2(-0.002f, 0.017f),
       [](int q) { return vec2(float(q) * 0.0137f, float(q) * 0.0071f); }, state.range(0) != 0);
-  state.SetLabel(std::string(state.range(0) ? "pairs " : "quads ") + simd::name(simd::active()));
+  state.SetLabel(std::string(state.range(0) ? "pairs " : "quads ") + kFilterNames[filter] + " " +
+                 simd::name(simd::active()));
 }
-BENCHMARK(BM_Sample2DPair)->Arg(0)->Arg(1);
+BENCHMARK(BM_Sample2DPair)->ArgsProduct({{0, 1}, {0, 1, 2}});
 
 // A height map's three lookups a quad, as Blinn's bump mapping makes them (uv, uv + (D, 0),
 // uv + (0, D), D one texel): R8, trilinear, GL_REPEAT, each quad magnified (arg 1 = 0: a
