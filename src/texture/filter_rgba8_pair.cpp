@@ -339,11 +339,20 @@ template <bool RepeatPow2>
   cy = _mm512_permutex2var_ps(xy0, _mm512_add_epi32(evens, _mm512_set1_epi32(1)), xy1);
 }
 
-// Quad m's level in slot m of four (the slots past `count` take quad 0's).
+// Quad m's level in slot m of four (the slots past `count` take quad 0's). Each field is read
+// on its own: the caller has just stored them so, and a load that spans several stores waits
+// for them to reach the cache instead of taking their data (the structs copied whole, with
+// such loads, made the GL_NEAREST batch of two quads twice as slow).
 struct BatchLevels {
-  LevelRgba8 slot[4];
+  const uint32_t* texels[4];
+  int width[4], height[4];
   BatchLevels(const LevelRgba8* levels, int count) {
-    for (int m = 0; m < 4; ++m) slot[m] = levels[m < count ? m : 0];
+    for (int m = 0; m < 4; ++m) {
+      const LevelRgba8& l = levels[m < count ? m : 0];
+      texels[m] = l.texels;
+      width[m] = l.width;
+      height[m] = l.height;
+    }
   }
 };
 
@@ -393,9 +402,8 @@ template <bool RepeatPow2>
   batchCoordinates(c, count, cx, cy);
   const BatchLevels slots(levels, count);
   lanes &= count == 4 ? 0xffffu : (1u << (4 * count)) - 1;
-  const LevelRgba8* l = slots.slot;
-  const int widths[4] = {l[0].width, l[1].width, l[2].width, l[3].width};
-  const int heights[4] = {l[0].height, l[1].height, l[2].height, l[3].height};
+  const int* widths = slots.width;
+  const int* heights = slots.height;
   const __m512i width = perLevel(widths[0], widths[1], widths[2], widths[3]);
   const __m512i height = perLevel(heights[0], heights[1], heights[2], heights[3]);
   __m512 x = _mm512_mul_ps(cx, _mm512_cvtepi32_ps(width)), y = _mm512_mul_ps(cy, _mm512_cvtepi32_ps(height));
@@ -428,7 +436,7 @@ template <bool RepeatPow2>
   for (int m = 0; m < 4; ++m) {  // quad m's four texels, loaded one by one, each lane's vec4 in turn
     const unsigned quad = (lanes >> (4 * m)) & 0xfu;
     if (quad == 0) continue;
-    const __m128i texel = loadTexels4(l[m].texels, offset + 4 * m);
+    const __m128i texel = loadTexels4(slots.texels[m], offset + 4 * m);
     const __m512 v = _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_cvtepu8_epi32(texel)), scale);
     if (quad == 0xfu) {
       _mm512_storeu_ps(&out[4 * m].x, v);
