@@ -308,13 +308,25 @@ template <bool RepeatPow2>
   return true;
 }
 
+// The coordinates of a quad (x0 y0 x1 y1 x2 y2 x3 y3), sixteen bytes to a load: the shader
+// has just stored them so (QuadFragment::inLanes), and a load that spans several stores
+// waits for them to reach the cache instead of taking their data.
+[[gnu::always_inline]] TEXEL_AVX512 inline __m256 quadCoordinates(const vec2 c[4]) {
+  return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(&c[0].x)), _mm_loadu_ps(&c[2].x), 1);
+}
+// Quad c[0 .. 3]'s coordinates, then c[4 .. 7]'s where `second`, else zeros.
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512 quadPairCoordinates(const vec2* c, bool second) {
+  const __m512 first = _mm512_zextps256_ps512(quadCoordinates(c));
+  return second ? _mm512_insertf32x8(first, quadCoordinates(c + 4), 1) : first;
+}
+
 // The pair's sixteen footprints filtered and blended: quad q's on levels 2 q and 2 q + 1.
 template <bool RepeatPow2>
 [[gnu::always_inline]] TEXEL_AVX512 inline bool trilinearPair(const LevelRgba8 levels[4], Wrap s, Wrap t,
                                                               const float weight[2], const vec2 c[8], unsigned lanes,
                                                               vec4 out[8]) {
   // Each lane's coordinate: lanes 4 m + k take quad (m / 2)'s c[k].
-  const __m512 xy = _mm512_loadu_ps(&c[0].x);  // x0 y0 x1 y1 ... x7 y7
+  const __m512 xy = quadPairCoordinates(c, true);  // x0 y0 x1 y1 ... x7 y7
   const __m512i xIndex = _mm512_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6, 8, 10, 12, 14, 8, 10, 12, 14);
   const __m512 cx = _mm512_permutexvar_ps(xIndex, xy);
   const __m512 cy = _mm512_permutexvar_ps(_mm512_add_epi32(xIndex, _mm512_set1_epi32(1)), xy);
@@ -329,11 +341,11 @@ template <bool RepeatPow2>
   return true;
 }
 
-// The coordinates of `count` quads (1 to 4; c holds 4 count elements, read by masked loads),
+// The coordinates of `count` quads (1 to 4; c holds 4 count elements),
 // lane 4 m + k being quad m's lane k: cx, cy; the quads that are not there read 0.
 [[gnu::always_inline]] TEXEL_AVX512 inline void batchCoordinates(const vec2* c, int count, __m512& cx, __m512& cy) {
-  const __m512 xy0 = _mm512_maskz_loadu_ps(count >= 2 ? 0xffff : 0x00ff, &c[0].x);                   // quads 0, 1
-  const __m512 xy1 = _mm512_maskz_loadu_ps(count == 4 ? 0xffff : count == 3 ? 0x00ff : 0, &c[8].x);  // 2, 3
+  const __m512 xy0 = quadPairCoordinates(c, count >= 2);                                           // quads 0, 1
+  const __m512 xy1 = count >= 3 ? quadPairCoordinates(c + 8, count == 4) : _mm512_setzero_ps();  // 2, 3
   const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
   cx = _mm512_permutex2var_ps(xy0, evens, xy1);
   cy = _mm512_permutex2var_ps(xy0, _mm512_add_epi32(evens, _mm512_set1_epi32(1)), xy1);
