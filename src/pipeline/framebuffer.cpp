@@ -58,11 +58,8 @@ namespace {
 __attribute__((target("avx2"))) void packRGBA8PairAvx2(const vec4 c[8], uint32_t out[8]) {
   __m256i i[4];  // colours 2 k and 2 k + 1
   for (int k = 0; k < 4; ++k) {
-    // A colour to a load: the shaders store them one by one, and a load that spans two stores
-    // waits for both to reach the cache instead of taking their data.
-    const __m256 both =
-        _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(&c[2 * k].r)), _mm_loadu_ps(&c[2 * k + 1].r), 1);
-    const __m256 v = _mm256_min_ps(_mm256_max_ps(both, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
+    const __m256 v =
+        _mm256_min_ps(_mm256_max_ps(_mm256_loadu_ps(&c[2 * k].r), _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
     i[k] = _mm256_cvtps_epi32(_mm256_mul_ps(v, _mm256_set1_ps(255.0f)));
   }
   // Packed within each 128-bit half: the low half holds colours 0 2 4 6, the high 1 3 5 7.
