@@ -560,12 +560,24 @@ bool trilinearQuadAvx512(LevelRgba8 lower, LevelRgba8 upper, const QuadWrap& wra
   }                                                                                                           \
   return true;
 
+// A quad's coordinates c[0 .. 3] as four x and four y lanes, sixteen bytes to a load: the
+// shader has just stored them so (QuadFragment::inLanes), and a load that spans two stores
+// waits for both to reach the cache instead of taking their data (the compiler made the pair's
+// eight coordinates two 32-byte loads, which made plane with GL_LINEAR 1.1 times as slow).
+[[gnu::always_inline]] inline void quadCoordinates(const vec2 c[4], __m128& x, __m128& y) {
+  const __m128 c01 = _mm_loadu_ps(&c[0].x), c23 = _mm_loadu_ps(&c[2].x);  // x0 y0 x1 y1, x2 y2 x3 y3
+  x = _mm_shuffle_ps(c01, c23, _MM_SHUFFLE(2, 0, 2, 0));
+  y = _mm_shuffle_ps(c01, c23, _MM_SHUFFLE(3, 1, 3, 1));
+}
+
 // The body of bilinearQuadPair for both AVX targets: lanes 0-3 quad 0's on levels[0], 4-7
 // quad 1's on levels[1], each with its own coordinates.
 #define TEXEL_BILINEAR_QUAD_PAIR                                                                              \
   const LevelRgba8 lower = levels[0], upper = levels[1];                                                      \
-  const __m256 cx = _mm256_setr_ps(c[0].x, c[1].x, c[2].x, c[3].x, c[4].x, c[5].x, c[6].x, c[7].x);           \
-  const __m256 cy = _mm256_setr_ps(c[0].y, c[1].y, c[2].y, c[3].y, c[4].y, c[5].y, c[6].y, c[7].y);           \
+  __m128 cx0, cy0, cx1, cy1;                                                                                  \
+  quadCoordinates(c, cx0, cy0);                                                                               \
+  quadCoordinates(c + 4, cx1, cy1);                                                                           \
+  const __m256 cx = _mm256_set_m128(cx1, cx0), cy = _mm256_set_m128(cy1, cy0);                                \
   const unsigned running8 = pairLanes & 0xffu;                                                                \
   TEXEL_TWO_LEVEL_FOOTPRINTS                                                                                  \
   TEXEL_FILTER_AND_STORE_PAIR
