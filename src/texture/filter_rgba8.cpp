@@ -3,6 +3,8 @@
 // where the scalar one cannot fuse it.
 #include "filter_rgba8.hpp"
 
+#include <cstring>
+
 #if defined(__x86_64__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"  // GCC 12's AVX-512 headers (_mm512_undefined_*)
@@ -366,6 +368,19 @@ bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int chann
 #undef TEXEL_BILINEAR_KERNEL_FOR
 #undef TEXEL_BILINEAR_QUAD
 
+// The texel pairs of rows 0 and 1 (l0, l1 on the lower level, u0, u1 on the upper, each
+// 64-bit element a texel and its right-hand neighbour) as t00, t10, t01, t11 in the kernels'
+// lane order: even dwords are the left texels, odd the right, and the shuffle leaves lanes
+// 0 1 4 5 2 3 6 7.
+#define TEXEL_SPLIT_TEXEL_PAIRS(l0, u0, l1, u1)                                                                 \
+  {                                                                                                           \
+    constexpr int evens = _MM_SHUFFLE(2, 0, 2, 0), odds = _MM_SHUFFLE(3, 1, 3, 1), order = _MM_SHUFFLE(3, 1, 2, 0); \
+    t00 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l0, u0, evens)), order);             \
+    t10 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l0, u0, odds)), order);              \
+    t01 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l1, u1, evens)), order);             \
+    t11 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l1, u1, odds)), order);              \
+  }
+
 // Both trilinear kernels' gather where each footprint's two texels of a row are neighbours in
 // memory: row0, row1 (lanes 0-3 into the lower level, 4-7 into the upper) index t00 and t01,
 // and one 64-bit element brings each with its right-hand neighbour, t10 and t11 — half the
@@ -379,12 +394,32 @@ bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int chann
     const __m256 u0 = _mm256_castsi256_ps(_mm256_i32gather_epi64(upperPairs, _mm256_extracti128_si256(r0, 1), 4)); \
     const __m256 l1 = _mm256_castsi256_ps(_mm256_i32gather_epi64(lowerPairs, _mm256_castsi256_si128(r1), 4));   \
     const __m256 u1 = _mm256_castsi256_ps(_mm256_i32gather_epi64(upperPairs, _mm256_extracti128_si256(r1, 1), 4)); \
-    /* even dwords are the left texels, odd the right; the shuffle leaves lanes 0 1 4 5 2 3 6 7 */            \
-    constexpr int evens = _MM_SHUFFLE(2, 0, 2, 0), odds = _MM_SHUFFLE(3, 1, 3, 1), order = _MM_SHUFFLE(3, 1, 2, 0); \
-    t00 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l0, u0, evens)), order);             \
-    t10 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l0, u0, odds)), order);              \
-    t01 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l1, u1, evens)), order);             \
-    t11 = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(l1, u1, odds)), order);              \
+    TEXEL_SPLIT_TEXEL_PAIRS(l0, u0, l1, u1)                                                                   \
+  }
+
+// TEXEL_GATHER_TEXEL_PAIRS's elements loaded one by one rather than gathered, as the AVX-512
+// pair kernels load theirs (filter_rgba8_pair.cpp): the pair kernel's choice
+// (kTexelPairsByLoads), where plane with GL_LINEAR took 1.05 times as long with the gathers; the
+// one-quad trilinear kernel keeps them (bump was 1 % slower with loads there).
+#define TEXEL_LOAD_TEXEL_PAIRS(row0, row1)                                                                      \
+  {                                                                                                           \
+    alignas(32) int o[16];                                                                                    \
+    _mm256_store_si256(reinterpret_cast<__m256i*>(o), (row0));                                                \
+    _mm256_store_si256(reinterpret_cast<__m256i*>(o + 8), (row1));                                            \
+    auto pairAt = [](const int* level, int offset) { /* scalars only: a lambda takes no target */            \
+      long long both;                                                                                         \
+      std::memcpy(&both, level + offset, sizeof both);                                                        \
+      return both;                                                                                            \
+    };                                                                                                        \
+    const __m256 l0 = _mm256_castsi256_ps(_mm256_setr_epi64x(pairAt(baseLower, o[0]), pairAt(baseLower, o[1]),   \
+                                                             pairAt(baseLower, o[2]), pairAt(baseLower, o[3])));  \
+    const __m256 u0 = _mm256_castsi256_ps(_mm256_setr_epi64x(pairAt(baseUpper, o[4]), pairAt(baseUpper, o[5]),   \
+                                                             pairAt(baseUpper, o[6]), pairAt(baseUpper, o[7])));  \
+    const __m256 l1 = _mm256_castsi256_ps(_mm256_setr_epi64x(pairAt(baseLower, o[8]), pairAt(baseLower, o[9]),   \
+                                                             pairAt(baseLower, o[10]), pairAt(baseLower, o[11]))); \
+    const __m256 u1 = _mm256_castsi256_ps(_mm256_setr_epi64x(pairAt(baseUpper, o[12]), pairAt(baseUpper, o[13]), \
+                                                             pairAt(baseUpper, o[14]), pairAt(baseUpper, o[15]))); \
+    TEXEL_SPLIT_TEXEL_PAIRS(l0, u0, l1, u1)                                                                   \
   }
 
 // Both trilinear kernels' texels t00, t10, t01, t11 (lanes 0-3 the quad's lanes on the lower
@@ -479,7 +514,11 @@ bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int chann
   __m256i t00, t10, t01, t11; /* the lower level's texels in lanes 0-3, the upper's in 4-7 */                 \
   if (unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(ib, _mm256_add_epi32(ia, ones))))) == 0xffu) { \
     /* every lane's (i0, j) and (i0 + 1, j) are neighbours in memory */                                       \
-    TEXEL_GATHER_TEXEL_PAIRS(_mm256_add_epi32(ra, ia), _mm256_add_epi32(rb, ia))                              \
+    if constexpr (kTexelPairsByLoads) {                                                                      \
+      TEXEL_LOAD_TEXEL_PAIRS(_mm256_add_epi32(ra, ia), _mm256_add_epi32(rb, ia))                              \
+    } else {                                                                                                  \
+      TEXEL_GATHER_TEXEL_PAIRS(_mm256_add_epi32(ra, ia), _mm256_add_epi32(rb, ia))                            \
+    }                                                                                                         \
   } else {                                                                                                    \
     __m256i t[4];                                                                                             \
     const __m256i index[4] = {_mm256_add_epi32(ra, ia), _mm256_add_epi32(ra, ib), _mm256_add_epi32(rb, ia),   \
@@ -513,6 +552,7 @@ bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int chann
   const __m128 cx4 = _mm_setr_ps(c[0].x, c[1].x, c[2].x, c[3].x), cy4 = _mm_setr_ps(c[0].y, c[1].y, c[2].y, c[3].y); \
   const __m256 cx = _mm256_set_m128(cx4, cx4), cy = _mm256_set_m128(cy4, cy4);                                \
   const unsigned running8 = (lanes & 0xfu) | (lanes & 0xfu) << 4;                                             \
+  constexpr bool kTexelPairsByLoads = false;                                                                  \
   TEXEL_TWO_LEVEL_FOOTPRINTS                                                                                  \
   const __m128 wLower = _mm_set1_ps(1.0f - weight), wUpper = _mm_set1_ps(weight);                             \
   TEXEL_TRILINEAR_FILTER_AND_BLEND
@@ -579,6 +619,7 @@ bool trilinearQuadAvx512(LevelRgba8 lower, LevelRgba8 upper, const QuadWrap& wra
   quadCoordinates(c + 4, cx1, cy1);                                                                           \
   const __m256 cx = _mm256_set_m128(cx1, cx0), cy = _mm256_set_m128(cy1, cy0);                                \
   const unsigned running8 = pairLanes & 0xffu;                                                                \
+  constexpr bool kTexelPairsByLoads = true;                                                                   \
   TEXEL_TWO_LEVEL_FOOTPRINTS                                                                                  \
   TEXEL_FILTER_AND_STORE_PAIR
 
@@ -770,6 +811,8 @@ TEXEL_PAIR_CUBE_KERNELS(nearestQuadPairCube, TEXEL_NEAREST_QUAD_PAIR_CUBE)
 #undef TEXEL_TRILINEAR_Q15_TEXELS
 #undef TEXEL_BORDER_SELECT
 #undef TEXEL_GATHER_TEXEL_PAIRS
+#undef TEXEL_LOAD_TEXEL_PAIRS
+#undef TEXEL_SPLIT_TEXEL_PAIRS
 #undef TEXEL_STORE_LANES
 #undef TEXEL_SPREAD_LOW
 #undef TEXEL_SPREAD_HIGH
