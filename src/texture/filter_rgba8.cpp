@@ -398,9 +398,10 @@ bool bilinearQuadAvx512(const uint32_t* texels, int width, int height, int chann
   }
 
 // TEXEL_GATHER_TEXEL_PAIRS's elements loaded one by one rather than gathered, as the AVX-512
-// pair kernels load theirs (filter_rgba8_pair.cpp): the pair kernel's choice
-// (kTexelPairsByLoads), where plane with GL_LINEAR took 1.05 times as long with the gathers; the
-// one-quad trilinear kernel keeps them (bump was 1 % slower with loads there).
+// pair kernels load theirs (filter_rgba8_pair.cpp): the pair kernels' choice
+// (kTexelPairsByLoads), where plane with GL_LINEAR took 1.05 times as long with the gathers
+// and envmap with GL_LINEAR 1.07 times; the one-quad kernels keep them (bump was 1 % slower
+// with loads in the 2D one, envmap no faster in the cube one).
 #define TEXEL_LOAD_TEXEL_PAIRS(row0, row1)                                                                      \
   {                                                                                                           \
     alignas(32) int o[16];                                                                                    \
@@ -693,8 +694,13 @@ bool bilinearQuadPairAvx512(const LevelRgba8 levels[2], const QuadWrap& wrap, co
       _mm256_and_si256(_mm256_set1_epi32(int(running8)), _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128)),     \
       _mm256_setzero_si256());                                                                                \
   __m256i t00, t10, t01, t11;                                                                                 \
-  TEXEL_GATHER_TEXEL_PAIRS(_mm256_and_si256(index00, running),                                                \
+  if constexpr (kTexelPairsByLoads) {                                                                         \
+    TEXEL_LOAD_TEXEL_PAIRS(_mm256_and_si256(index00, running),                                                \
                            _mm256_and_si256(_mm256_add_epi32(index00, ni), running))                          \
+  } else {                                                                                                    \
+    TEXEL_GATHER_TEXEL_PAIRS(_mm256_and_si256(index00, running),                                              \
+                             _mm256_and_si256(_mm256_add_epi32(index00, ni), running))                        \
+  }                                                                                                           \
   TEXEL_TRILINEAR_Q15_TEXELS
 
 // The body of trilinearQuadCube for both AVX targets: lanes 0-3 are the quad's lanes on the
@@ -705,6 +711,7 @@ bool bilinearQuadPairAvx512(const LevelRgba8 levels[2], const QuadWrap& wrap, co
   const __m128i f4 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(face));                                 \
   const __m256i face8 = _mm256_set_m128i(f4, f4);                                                             \
   const unsigned running8 = (lanes & 0xfu) | (lanes & 0xfu) << 4;                                             \
+  constexpr bool kTexelPairsByLoads = false;                                                                  \
   TEXEL_CUBE_FOOTPRINTS                                                                                       \
   const __m128 wUpper = _mm_loadu_ps(weight), wLower = _mm_sub_ps(_mm_set1_ps(1.0f), wUpper);                 \
   TEXEL_TRILINEAR_FILTER_AND_BLEND
@@ -742,6 +749,7 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) bool trilinearQuadCubeAvx51
                                          _mm_loadu_si128(reinterpret_cast<const __m128i*>(quads[0].face)));   \
   const CubeLevelRgba8 lower = levels[0], upper = levels[1];                                                  \
   const unsigned running8 = pairLanes;                                                                        \
+  constexpr bool kTexelPairsByLoads = true;                                                                   \
   TEXEL_CUBE_FOOTPRINTS                                                                                       \
   TEXEL_FILTER_AND_STORE_PAIR
 
