@@ -45,7 +45,7 @@ using namespace lanes8;
   return minOf(_mm256_add_ps(_mm256_mul_ps(splat8(base), light), s), splat8(1.0f));
 }
 
-// Vector k's three rows in a frame's array, and back.
+// A vector of the eight lanes as three rows (x, y, z) of a frame's array, and back.
 [[gnu::always_inline]] TEXEL_AVX2 inline void store3(const Vec3x8& v, float* rows) {
   _mm256_store_ps(rows, v.x);
   _mm256_store_ps(rows + 8, v.y);
