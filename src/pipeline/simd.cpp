@@ -5,6 +5,10 @@
 #include <cstdlib>
 #include <cstring>
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <cpuid.h>
+#endif
+
 namespace texel::simd {
 
 namespace {
@@ -32,9 +36,18 @@ Level fromEnvironment(Level best) {
   return std::min(wanted, best);
 }
 
+bool detectPrefetchW() {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+  if (__get_cpuid(0x80000001u, &eax, &ebx, &ecx, &edx)) return (ecx & bit_PRFCHW) != 0;
+#endif
+  return false;
+}
+
 }  // namespace
 
 std::atomic<int> detail::gActive{int(fromEnvironment(supported()))};
+const bool detail::gPrefetchW = detectPrefetchW();
 
 Level supported() {
   static const Level level = detect();

@@ -18,6 +18,7 @@ enum class Level { Scalar = 0, AVX2 = 1, AVX512 = 2 };
 
 namespace detail {
 extern std::atomic<int> gActive;  // set from TEXEL_SIMD and the CPU before main, by setLevel after
+extern const bool gPrefetchW;     // prefetchW(): set from the CPU before main
 }
 
 // The best level this CPU runs (Scalar off x86-64).
@@ -27,5 +28,10 @@ inline Level active() { return Level(detail::gActive.load(std::memory_order_rela
 // Forces a level (capped by supported()); returns the level now active.
 Level setLevel(Level level);
 const char* name(Level level);
+
+// Whether the CPU has PREFETCHW (CPUID 8000_0001h, ECX bit 8: every AMD64 CPU of AMD's, Intel's
+// since Broadwell), which asks for a cache line to be written: the line is fetched for
+// ownership, with the other cores' copies dropped, rather than shared as a read's is.
+inline bool prefetchW() { return detail::gPrefetchW; }
 
 }  // namespace texel::simd

@@ -28,6 +28,7 @@
 
 #include "texel/huge_pages.hpp"
 #include "texel/pipeline/setup.hpp"
+#include "texel/pipeline/simd.hpp"
 
 namespace texel {
 
@@ -76,15 +77,27 @@ class TriangleStore {
     // The slot kPrefetchAhead records on, asked for ahead of its write. The raster passes of
     // the last draw read the block on every thread, so most of its lines are in the other
     // cores' caches; a store to such a line waits for the line to be fetched and the other
-    // copies dropped. With the lines asked for three records ahead, the set-up of `cubes`
-    // (76,800 triangles, 640x480) on two threads of the development VM took 1.2 ms a frame
-    // rather than 1.9 (2.7 on one thread either way), at a time when the VM's two cores did
-    // not share a cache (docs/performance.md, round 15).
+    // copies dropped. PREFETCHW asks for the line for ownership, so that the store need not
+    // wait (simd::prefetchW); without it a read prefetch at least brings the line closer
+    // (__builtin_prefetch's write hint is that read prefetch unless the target has PRFCHW,
+    // and the library is built for the baseline x86-64).
+    // With read prefetches three records ahead, the set-up of `cubes` (76,800 triangles,
+    // 640x480) on two threads of the development VM took 1.2 ms a frame rather than 1.9 (2.7
+    // on one thread either way), at a time when the VM's two cores did not share a cache;
+    // with PREFETCHW, `bump` (1920x1080, two threads) took 17.5 ms rather than 18.0
+    // (docs/performance.md, rounds 15 and 18).
     static constexpr size_t kPrefetchAhead = 3;
     static void prefetchForWrite(const Slot* slot) {
       const char* bytes = reinterpret_cast<const char*>(slot);
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+      if (simd::prefetchW()) {
+        for (size_t b = 0; b < sizeof(Slot); b += 64) asm volatile("prefetchw %0" ::"m"(bytes[b]));
+        asm volatile("prefetchw %0" ::"m"(bytes[sizeof(Slot) - 1]));  // the last line, where the slot starts mid-line
+        return;
+      }
+#endif
       for (size_t b = 0; b < sizeof(Slot); b += 64) __builtin_prefetch(bytes + b, 1);
-      __builtin_prefetch(bytes + sizeof(Slot) - 1, 1);  // the last line, where the slot starts mid-line
+      __builtin_prefetch(bytes + sizeof(Slot) - 1, 1);
     }
 
     Slot* slots() { return spilled_ ? spill_.data() : slice_; }
