@@ -39,6 +39,13 @@ TEST(SimdPaths, LevelsAreCappedByTheCpu) {
   EXPECT_STREQ(simd::name(simd::Level::AVX2), "avx2");
 }
 
+// Every CPU with AVX-512 (Intel's since Skylake-SP, AMD's since Zen 4) has PREFETCHW, so
+// on one the CPUID bit must read as set; elsewhere the test says nothing.
+TEST(SimdPaths, PrefetchWIsFoundWhereTheCpuMustHaveIt) {
+  if (simd::supported() < simd::Level::AVX512) GTEST_SKIP() << "no AVX-512: PREFETCHW may be missing";
+  EXPECT_TRUE(simd::prefetchW());
+}
+
 TEST(SimdPaths, BenchScenesAreBitIdenticalOnEveryLevel) {
   LevelGuard guard;
   for (const std::string& name : benchSceneNames()) {
