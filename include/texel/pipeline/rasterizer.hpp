@@ -750,7 +750,7 @@ void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const Dra
         waiting = 0;
         const unsigned prepared = prepareQuadPair<Shader, N>(planes, steps, st, target, covered, ready + count);
         if (prepared == 2u) ready[count] = ready[count + 1];
-        count += std::popcount(prepared);
+        count += int(prepared & 1u) + int(prepared >> 1);  // not std::popcount: a libgcc call on the baseline target
         shadeReady();
       });
       if (waiting &&
