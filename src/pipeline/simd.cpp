@@ -48,6 +48,11 @@ bool detectPrefetchW() {
 
 std::atomic<int> detail::gActive{int(fromEnvironment(supported()))};
 const bool detail::gPrefetchW = detectPrefetchW();
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+const bool detail::gFma = (__builtin_cpu_init(), __builtin_cpu_supports("fma"));
+#else
+const bool detail::gFma = false;
+#endif
 
 Level supported() {
   static const Level level = detect();

@@ -46,6 +46,26 @@ TEST(SimdPaths, PrefetchWIsFoundWhereTheCpuMustHaveIt) {
   EXPECT_TRUE(simd::prefetchW());
 }
 
+// The viewport transform's multiply-adds (draw.hpp) are rounded once, as std::fma's, whether
+// the FMA3 instruction or libm computes them: the same bits for random operands, and one
+// rounding where a multiply then an add would give another result.
+TEST(SimdPaths, FusedMulAddIsStdFmaBitForBit) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> any(-4096.0f, 4096.0f);
+  int fusedDiffers = 0;
+  for (int k = 0; k < 100000; ++k) {
+    const float a = any(rng), b = any(rng) / 1024.0f, c = any(rng);
+    const float got = simd::fusedMulAdd(a, b, c), want = std::fma(a, b, c);
+    ASSERT_EQ(std::memcmp(&got, &want, sizeof got), 0) << a << " * " << b << " + " << c;
+    volatile float product = a * b;  // rounded on its own
+    if (got != product + c) ++fusedDiffers;
+  }
+  EXPECT_GT(fusedDiffers, 1000);  // one rounding, not two, in a good share of the cases
+  // (1 + 2^-12)^2 - 1 = 2^-11 + 2^-24: the product rounded first loses the 2^-24.
+  const float x = 1.0f + 0x1p-12f;
+  EXPECT_EQ(simd::fusedMulAdd(x, x, -1.0f), 0x1p-11f + 0x1p-24f);
+}
+
 TEST(SimdPaths, BenchScenesAreBitIdenticalOnEveryLevel) {
   LevelGuard guard;
   for (const std::string& name : benchSceneNames()) {

@@ -43,6 +43,7 @@
 #include "texel/pipeline/hidden_surface.hpp"
 #include "texel/pipeline/rasterizer.hpp"
 #include "texel/pipeline/setup.hpp"
+#include "texel/pipeline/simd.hpp"
 #include "texel/pipeline/state.hpp"
 #include "texel/pipeline/tile_buffer.hpp"
 #include "texel/pipeline/triangle_store.hpp"
@@ -96,8 +97,9 @@ struct Viewport {
   // that the same window coordinates come out to the last bit.
   setup::WindowVertex toWindow(const float* clipPos, const float* varyings) const {
     const float invW = 1.0f / clipPos[3];
-    return {std::fma(clipPos[0] * invW, 0.5f * w, x + 0.5f * w), std::fma(clipPos[1] * invW, 0.5f * h, y + 0.5f * h),
-            std::fma(clipPos[2] * invW, 0.5f * (f - n), 0.5f * (n + f)), invW, varyings};
+    return {simd::fusedMulAdd(clipPos[0] * invW, 0.5f * w, x + 0.5f * w),
+            simd::fusedMulAdd(clipPos[1] * invW, 0.5f * h, y + 0.5f * h),
+            simd::fusedMulAdd(clipPos[2] * invW, 0.5f * (f - n), 0.5f * (n + f)), invW, varyings};
   }
   WindowCoords windowCoords(const float* clipPos, unsigned outcode) const {
     WindowCoords c{};

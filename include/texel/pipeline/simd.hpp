@@ -11,6 +11,7 @@
 #pragma once
 
 #include <atomic>
+#include <cmath>
 
 namespace texel::simd {
 
@@ -19,6 +20,7 @@ enum class Level { Scalar = 0, AVX2 = 1, AVX512 = 2 };
 namespace detail {
 extern std::atomic<int> gActive;  // set from TEXEL_SIMD and the CPU before main, by setLevel after
 extern const bool gPrefetchW;     // prefetchW(): set from the CPU before main
+extern const bool gFma;           // whether the CPU has FMA3: set before main
 }
 
 // The best level this CPU runs (Scalar off x86-64).
@@ -33,5 +35,18 @@ const char* name(Level level);
 // since Broadwell), which asks for a cache line to be written: the line is fetched for
 // ownership, with the other cores' copies dropped, rather than shared as a read's is.
 inline bool prefetchW() { return detail::gPrefetchW; }
+
+// a * b + c rounded once, as std::fma: by the FMA3 instruction where the CPU has one (the
+// library is built for the baseline x86-64, where std::fma is a call into libm), the same
+// bits either way.
+inline float fusedMulAdd(float a, float b, float c) {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  if (detail::gFma) {
+    asm("vfmadd213ss %2, %1, %0" : "+x"(a) : "x"(b), "x"(c));  // a = b a + c
+    return a;
+  }
+#endif
+  return std::fma(a, b, c);
+}
 
 }  // namespace texel::simd
