@@ -317,15 +317,16 @@ BENCHMARK(BM_Sample2DPair)->ArgsProduct({{0, 1}, {0, 1, 2}});
 // A height map's three lookups a quad, as Blinn's bump mapping makes them (uv, uv + (D, 0),
 // uv + (0, D), D one texel): R8, trilinear, GL_REPEAT, each quad magnified (arg 1 = 0: a
 // quarter of a texel a pixel, the bench scene's common case, GL_LINEAR on the base level) or
-// minified (1: 1.6 texels a pixel, two levels blended); three textureQuad calls (arg 0 = 0) or
+// minified (1: 1.6 texels a pixel, two levels blended); three textureQuad calls (arg 0 = 0),
 // one textureQuads batch of three (1: the magnified quads' twelve lanes in one AVX-512 kernel,
-// the minified in the pair kernel and the quad kernel). Counts lookups.
+// the minified in the pair kernel and the quad kernel) or one textureQuadsRed batch of three
+// (2: the red channel alone, as the bump shader reads it). Counts lookups.
 void BM_Sample2DBatch(benchmark::State& state) {
   const Texture2D tex = makeTexture(InternalFormat::R8, 512);
   const SamplerState s = makeSampler(2);
   const float D = 1.0f / 512.0f, scale = state.range(1) ? 1.6f : 0.25f;
   const vec2 dx = vec2(0.9f, 0.3f) * (scale * D), dy = vec2(-0.3f, 0.9f) * (scale * D);
-  const bool batch = state.range(0) != 0;
+  const bool batch = state.range(0) == 1, red = state.range(0) == 2;
   for (auto _ : state) {
     vec4 sum(0);
     for (int q = 0; q < 1024; ++q) {
@@ -336,6 +337,12 @@ void BM_Sample2DBatch(benchmark::State& state) {
         c[4 * k] = o, c[4 * k + 1] = o + dx, c[4 * k + 2] = o - dy, c[4 * k + 3] = o + dx - dy;
       }
       vec4 out[12];
+      if (red) {
+        float heights[12];
+        textureQuadsRed(tex, s, c, 3, 0.0f, heights);
+        for (int l = 0; l < 12; ++l) sum.r += heights[l];
+        continue;
+      }
       if (batch) {
         textureQuads(tex, s, c, 3, 0.0f, out);
       } else {
@@ -346,10 +353,10 @@ void BM_Sample2DBatch(benchmark::State& state) {
     benchmark::DoNotOptimize(sum);
   }
   state.SetItemsProcessed(int64_t(state.iterations()) * 1024 * 12);
-  state.SetLabel(std::string(batch ? "batch of 3 " : "3 quads ") + (state.range(1) ? "minified " : "magnified ") +
-                 simd::name(simd::active()));
+  state.SetLabel(std::string(red ? "red batch of 3 " : batch ? "batch of 3 " : "3 quads ") +
+                 (state.range(1) ? "minified " : "magnified ") + simd::name(simd::active()));
 }
-BENCHMARK(BM_Sample2DBatch)->ArgsProduct({{0, 1}, {0, 1}});
+BENCHMARK(BM_Sample2DBatch)->ArgsProduct({{0, 1, 2}, {0, 1}});
 
 // One lane at a time (textureGrad), the reference the quad path must equal.
 void BM_Sample2DPerLane(benchmark::State& state) {

@@ -19,10 +19,8 @@ namespace {
 
 using namespace lanes8;
 
-// The red channels of eight heights.
-[[gnu::always_inline]] TEXEL_AVX2 inline __m256 red8(const vec4* h) {
-  return _mm256_setr_ps(h[0].r, h[1].r, h[2].r, h[3].r, h[4].r, h[5].r, h[6].r, h[7].r);
-}
+// Eight lanes' heights.
+[[gnu::always_inline]] TEXEL_AVX2 inline __m256 heights8(const float* h) { return _mm256_loadu_ps(h); }
 
 // specularPow's binary exponentiation on eight lanes (specular_pow.hpp's powWhole): the
 // squares x, x^2, x^4, ... multiplied together for e's set bits, lowest first.
@@ -71,8 +69,8 @@ TEXEL_AVX2 void frameAvx2(const BlinnBumpPairInputs& in, BlinnBumpPairFrame& fra
 TEXEL_AVX2 void litAvx2(const BlinnBumpPairInputs& in, const BlinnBumpPairFrame& frame, unsigned lanes,
                         vec4 color[8]) {
   // litTerms: the perturbed normal N' and the terms.
-  const __m256 r0 = red8(in.heights), du = _mm256_sub_ps(red8(in.heights + 8), r0),
-               dv = _mm256_sub_ps(red8(in.heights + 16), r0), zero = _mm256_setzero_ps(), one = splat8(1.0f);
+  const __m256 r0 = heights8(in.heights), du = _mm256_sub_ps(heights8(in.heights + 8), r0),
+               dv = _mm256_sub_ps(heights8(in.heights + 16), r0), zero = _mm256_setzero_ps(), one = splat8(1.0f);
   const Vec3x8 Np = normalize(sub(load3(frame.N), scale(add(scale(load3(frame.T), du), scale(load3(frame.B), dv)),
                                                         splat8(in.strength))));
   const __m256 diff = maxOf(dot(Np, load3(frame.L)), zero), nh = maxOf(dot(Np, load3(frame.H)), zero);

@@ -211,6 +211,13 @@ bool bilinearQuadPairAvx512(const LevelRgba8 levels[2], const QuadWrap& wrap, co
 bool bilinearQuadBatchAvx512(LevelRgba8 level, const vec2* c, int count, unsigned lanes, vec4* out);
 bool bilinearQuadBatchWrapAvx512(LevelRgba8 level, Wrap s, Wrap t, const vec2* c, int count, unsigned lanes,
                                  vec4* out);
+// bilinearQuadBatch's red channel alone: red[4q + k] is exactly out[4q + k].r, written where
+// the lane runs; the same cases (AVX-512, no GL_CLAMP_TO_BORDER) and the same false. A shader
+// that reads one channel (a height map) so skips the other three's lerps, conversions and
+// stores.
+bool bilinearQuadBatchRedAvx512(LevelRgba8 level, const vec2* c, int count, unsigned lanes, float* red);
+bool bilinearQuadBatchRedWrapAvx512(LevelRgba8 level, Wrap s, Wrap t, const vec2* c, int count, unsigned lanes,
+                                    float* red);
 // GL_NEAREST (eq. 8.9) for `count` quads at once (1 to 4), quad q on levels[q]: out[4q + k] is
 // exactly the texel that sample.cpp's filterQuadRgba8 decodes for lane k of quad q, sixteen
 // lanes at once. Returns
@@ -228,6 +235,17 @@ bool nearestQuadBatchWrapAvx512(const LevelRgba8* levels, Wrap s, Wrap t, const 
     if (wrap.repeatPow2) return bilinearQuadBatchAvx512(level, c, count, lanes, out);
     if (wrap.s != Wrap::ClampToBorder && wrap.t != Wrap::ClampToBorder)
       return bilinearQuadBatchWrapAvx512(level, wrap.s, wrap.t, c, count, lanes, out);
+  }
+#endif
+  return false;
+}
+[[gnu::always_inline]] inline bool bilinearQuadBatchRed(LevelRgba8 level, const QuadWrap& wrap, const vec2* c,
+                                                       int count, unsigned lanes, float* red) {
+#if defined(__x86_64__)
+  if (simd::active() == simd::Level::AVX512) {
+    if (wrap.repeatPow2) return bilinearQuadBatchRedAvx512(level, c, count, lanes, red);
+    if (wrap.s != Wrap::ClampToBorder && wrap.t != Wrap::ClampToBorder)
+      return bilinearQuadBatchRedWrapAvx512(level, wrap.s, wrap.t, c, count, lanes, red);
   }
 #endif
   return false;

@@ -342,10 +342,17 @@ template <bool RepeatPow2>
 }
 
 // The coordinates of `count` quads (1 to 4; c holds 4 count elements),
-// lane 4 m + k being quad m's lane k: cx, cy; the quads that are not there read 0.
+// lane 4 m + k being quad m's lane k: cx, cy. The slots past `count` repeat a quad that is
+// there (2 for 3, else 0): their texels are never stored, but a slot of zeros would wrap
+// between its two texels (i0 = -1) and so cost the whole batch its texel pairs by one load.
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512 twice(__m256 quad) {
+  return _mm512_insertf32x8(_mm512_castps256_ps512(quad), quad, 1);
+}
 [[gnu::always_inline]] TEXEL_AVX512 inline void batchCoordinates(const vec2* c, int count, __m512& cx, __m512& cy) {
-  const __m512 xy0 = quadPairCoordinates(c, count >= 2);                                           // quads 0, 1
-  const __m512 xy1 = count >= 3 ? quadPairCoordinates(c + 8, count == 4) : _mm512_setzero_ps();  // 2, 3
+  const __m512 xy0 = count >= 2 ? quadPairCoordinates(c, true) : twice(quadCoordinates(c));  // quads 0, 1
+  const __m512 xy1 = count == 4 ? quadPairCoordinates(c + 8, true)
+                     : count == 3 ? twice(quadCoordinates(c + 8))
+                                  : xy0;  // 2, 3
   const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
   cx = _mm512_permutex2var_ps(xy0, evens, xy1);
   cy = _mm512_permutex2var_ps(xy0, _mm512_add_epi32(evens, _mm512_set1_epi32(1)), xy1);
@@ -400,6 +407,34 @@ template <bool RepeatPow2>
         _mm256_mask_storeu_ps(&out[lane].x, __mmask8(two & 1u ? 0x0f : 0xf0), v);
       }
     }
+  return true;
+}
+
+// The red byte of each lane's texel as a Q15 value in the low 16 bits of its 32-bit lane, the
+// high 16 bits 0: q15Low's channel 0.
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512i q15Red(__m512i t) {
+  return _mm512_slli_epi32(_mm512_and_si512(t, _mm512_set1_epi32(0xff)), 7);
+}
+
+// bilinearBatch's red channel alone (bilinearQuadBatchRed): the same footprints and the same
+// 16-bit Q15 lerps, one channel a lane in the low 16 bits of its 32-bit lane (the high 16 bits
+// stay 0 through every lerp), then v / 32640 as q15ToFloat computes it.
+template <bool RepeatPow2>
+[[gnu::always_inline]] TEXEL_AVX512 inline bool bilinearBatchRed(LevelRgba8 level, Wrap s, Wrap t, const vec2* c,
+                                                                 int count, unsigned lanes, float* red) {
+  __m512 cx, cy;
+  batchCoordinates(c, count, cx, cy);
+  const LevelRgba8 levels[4] = {level, level, level, level};
+  lanes &= count == 4 ? 0xffffu : (1u << (4 * count)) - 1;
+  __m512i t00, t10, t01, t11;
+  __m512 a, b;
+  if (!footprints16<RepeatPow2>(levels, s, t, cx, cy, lanes, t00, t10, t01, t11, a, b)) return false;
+  // filterQ15's fractions: a and b in [0, 1) times 2^15, below 2^15, so the low 16 bits alone.
+  const __m512 scale = _mm512_set1_ps(32768.0f);
+  const __m512i wa = _mm512_cvttps_epi32(_mm512_mul_ps(a, scale)), wb = _mm512_cvttps_epi32(_mm512_mul_ps(b, scale));
+  const __m512i sum = lerpQ15(lerpQ15(q15Red(t00), q15Red(t10), wa), lerpQ15(q15Red(t01), q15Red(t11), wa), wb);
+  _mm512_mask_storeu_ps(red, __mmask16(lanes),
+                        _mm512_mul_ps(_mm512_cvtepi32_ps(sum), _mm512_set1_ps(kFixedToFloat)));
   return true;
 }
 
@@ -479,6 +514,13 @@ TEXEL_AVX512 bool bilinearQuadBatchWrapAvx512(LevelRgba8 level, Wrap s, Wrap t, 
                                               unsigned lanes, vec4* out) {
   return bilinearBatch<false>(level, s, t, c, count, lanes, out);
 }
+TEXEL_AVX512 bool bilinearQuadBatchRedAvx512(LevelRgba8 level, const vec2* c, int count, unsigned lanes, float* red) {
+  return bilinearBatchRed<true>(level, Wrap::Repeat, Wrap::Repeat, c, count, lanes, red);
+}
+TEXEL_AVX512 bool bilinearQuadBatchRedWrapAvx512(LevelRgba8 level, Wrap s, Wrap t, const vec2* c, int count,
+                                                 unsigned lanes, float* red) {
+  return bilinearBatchRed<false>(level, s, t, c, count, lanes, red);
+}
 TEXEL_AVX512 bool nearestQuadBatchAvx512(const LevelRgba8* levels, const vec2* c, int count, unsigned lanes,
                                          vec4* out) {
   return nearestBatch<true>(levels, Wrap::Repeat, Wrap::Repeat, c, count, lanes, out);
@@ -540,6 +582,8 @@ bool trilinearQuadPairWrapAvx512(const LevelRgba8*, Wrap, Wrap, const float*, co
 }
 bool bilinearQuadBatchAvx512(LevelRgba8, const vec2*, int, unsigned, vec4*) { return false; }
 bool bilinearQuadBatchWrapAvx512(LevelRgba8, Wrap, Wrap, const vec2*, int, unsigned, vec4*) { return false; }
+bool bilinearQuadBatchRedAvx512(LevelRgba8, const vec2*, int, unsigned, float*) { return false; }
+bool bilinearQuadBatchRedWrapAvx512(LevelRgba8, Wrap, Wrap, const vec2*, int, unsigned, float*) { return false; }
 bool nearestQuadBatchAvx512(const LevelRgba8*, const vec2*, int, unsigned, vec4*) { return false; }
 bool nearestQuadBatchWrapAvx512(const LevelRgba8*, Wrap, Wrap, const vec2*, int, unsigned, vec4*) { return false; }
 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) {

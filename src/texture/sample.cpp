@@ -791,6 +791,10 @@ template <int Count>
   }
 }
 
+template <int Count>
+void sampleQuadBatchAt(const Texture& tex, const SamplerState& s, const vec2* c, float bias, unsigned lanes,
+                       const QuadLevels m[Count], vec4* out);
+
 // Count quads (3 or 4; two are sampleQuadPair2D's) on one texture and sampler, quad q's lanes
 // c[4q .. 4q + 3] and bits 4q .. 4q + 3 of `lanes`, each exactly as sampleQuad2D. In the
 // common case (commonTrilinear): quads 2 p and 2 p + 1 that both blend two levels in the pair
@@ -808,6 +812,14 @@ void sampleQuadBatch2D(const Texture& tex, const SamplerState& s, const vec2* c,
   }
   QuadLevels m[Count];
   quadLevelsBatch<Count>(tex, s, c, bias, m);
+  sampleQuadBatchAt<Count>(tex, s, c, bias, lanes, m, out);
+}
+
+// sampleQuadBatch2D in the common case once its levels m are chosen.
+template <int Count>
+void sampleQuadBatchAt(const Texture& tex, const SamplerState& s, const vec2* c, float bias, unsigned lanes,
+                       const QuadLevels m[Count], vec4* out) {
+  auto quadLanes = [lanes](int q) { return (lanes >> (4 * q)) & 0xfu; };
   const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
   unsigned done = 0;  // bit q: quad q written
   for (int q = 0; q + 1 < Count; q += 2) {
@@ -837,6 +849,9 @@ void sampleQuadBatch2D(const Texture& tex, const SamplerState& s, const vec2* c,
   }
 }
 
+void sampleQuadPairAt(const Texture& tex, const SamplerState& s, const vec2 c[8], float bias, unsigned lanes,
+                      const QuadLevels m[2], vec4 out[8]);
+
 // Two quads (lanes 0-3 and 4-7), as sampleQuadBatch2D<2> but written out: the pair kernel's
 // case first, in the fewest instructions (plane's common case; the loops of the general batch
 // were measured 1.6 % slower there), then two quads on one level each (filter::bilinearQuadPair,
@@ -852,6 +867,12 @@ void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8]
   }
   QuadLevels m[2];
   quadLevelsBatch<2>(tex, s, c, bias, m);
+  sampleQuadPairAt(tex, s, c, bias, lanes, m, out);
+}
+
+// sampleQuadPair2D in the common case once its levels m are chosen.
+void sampleQuadPairAt(const Texture& tex, const SamplerState& s, const vec2 c[8], float bias, unsigned lanes,
+                      const QuadLevels m[2], vec4 out[8]) {
   const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
   if (m[0].blended && m[1].blended) {
     const TextureLevel* l[4] = {&tex.levelInUse(m[0].level), &tex.levelInUse(m[0].level + 1),
@@ -1571,6 +1592,51 @@ void textureQuads(const Texture2D& tex, const SamplerState& s, const vec2* c, in
     case 4: return sampleQuadBatch2D<4>(tex, s, c, bias, lanes & 0xffffu, out);
     default: throw Error("textureQuads: count " + std::to_string(count) + " is not 1 to 4");
   }
+}
+// The red channels of the running lanes of out.
+void redOf(const vec4* out, unsigned lanes, float* red) {
+  for (unsigned running = lanes; running; running &= running - 1) {
+    const int k = std::countr_zero(running);
+    red[k] = out[k].r;
+  }
+}
+
+// textureQuadsRed of Count quads (2 to 4) in the common case (commonTrilinear), their levels
+// chosen as sampleQuadBatch2D and sampleQuadPair2D choose them (quadLevelsBatch): where all
+// read one and the same level alone, in bilinearQuadBatchRed; else, or where that kernel
+// cannot take a coordinate, as those two sample them at those levels, and their red channels.
+template <int Count>
+void quadsRedCommon(const Texture& tex, const SamplerState& s, const vec2* c, float bias, unsigned lanes,
+                    float* red) {
+  QuadLevels m[Count];
+  quadLevelsBatch<Count>(tex, s, c, bias, m);
+  bool oneLevel = true;
+  for (int q = 0; q < Count; ++q) oneLevel = oneLevel && !m[q].blended && m[q].level == m[0].level;
+  if (oneLevel) {
+    const TextureLevel& l = tex.levelInUse(m[0].level);
+    const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
+    if (filter::bilinearQuadBatchRed({l.texels.data(), l.width, l.height}, wrap, c, Count, lanes, red)) return;
+  }
+  vec4 out[4 * Count];
+  if constexpr (Count == 2)
+    sampleQuadPairAt(tex, s, c, bias, lanes, m, out);
+  else
+    sampleQuadBatchAt<Count>(tex, s, c, bias, lanes, m, out);
+  redOf(out, lanes, red);
+}
+
+void textureQuadsRed(const Texture2D& tex, const SamplerState& s, const vec2* c, int count, float bias, float* red,
+                     unsigned lanes) {
+  if (count < 1 || count > 4) throw Error("textureQuadsRed: count " + std::to_string(count) + " is not 1 to 4");
+  lanes &= count == 4 ? 0xffffu : (1u << (4 * count)) - 1u;
+  if (count >= 2 && commonTrilinear(tex, s)) {
+    if (count == 2) return quadsRedCommon<2>(tex, s, c, bias, lanes, red);
+    if (count == 3) return quadsRedCommon<3>(tex, s, c, bias, lanes, red);
+    return quadsRedCommon<4>(tex, s, c, bias, lanes, red);
+  }
+  vec4 out[16];
+  textureQuads(tex, s, c, count, bias, out, lanes);
+  redOf(out, lanes, red);
 }
 void textureQuad(const TextureCube& tex, const SamplerState& s, const vec3 r[4], float bias, vec4 out[4],
                  unsigned lanes) {

@@ -602,7 +602,8 @@ TEST(QuadPairs, DiscardInThePairFormWritesWhatTheQuadFormWrites) {
 // textureQuads against textureQuad quad by quad, on one batch of `count` quads (c holds
 // exactly 4 count coordinates): on each SIMD level, each running lane as textureQuad gives it
 // there and as the scalar level gives it; lanes that do not run, and the elements past the
-// batch, untouched. Counts the lanes that differ in `failures`, reporting the first few.
+// batch, untouched. textureQuadsRed likewise: each running lane textureQuad's red channel, to
+// the bit. Counts the lanes that differ in `failures`, reporting the first few.
 void checkBatch(const Texture2D& tex, const NamedSampler& ns, const std::vector<vec2>& c, unsigned lanes,
                 float bias, int& failures) {
   LevelGuard guard;
@@ -622,6 +623,19 @@ void checkBatch(const Texture2D& tex, const NamedSampler& ns, const std::vector<
     std::fill(batch, batch + 20, kSentinel);
     quads(quad);
     textureQuads(tex, ns.s, c.data(), count, bias, batch, lanes);
+    constexpr float kRedSentinel = -7.25f;
+    float red[20];
+    std::fill(red, red + 20, kRedSentinel);
+    textureQuadsRed(tex, ns.s, c.data(), count, bias, red, lanes);
+    for (int l = 0; l < 20; ++l) {
+      const bool runs = l < 4 * count && (lanes >> l & 1u);
+      const float want = runs ? quad[l].r : kRedSentinel;
+      if (std::memcmp(&red[l], &want, sizeof want) != 0 && ++failures <= 8)
+        ADD_FAILURE() << ns.name << ", texture " << tex.width() << "x" << tex.height() << " format "
+                      << int(tex.format()) << ", " << simd::name(level) << ", " << count << " quads, lanes 0x"
+                      << std::hex << lanes << std::dec << ", bias " << bias << ", lane " << l
+                      << ": textureQuadsRed gave " << red[l] << ", want " << want;
+    }
     for (int l = 0; l < 20; ++l) {
       const bool runs = l < 4 * count && (lanes >> l & 1u);
       const vec4& want = runs ? quad[l] : kSentinel;
@@ -728,12 +742,20 @@ TEST(QuadBatches, ACountOutsideOneToFourIsAnError) {
   const SamplerTextures t;
   vec2 c[20] = {};
   vec4 out[20];
+  float red[20];
   for (int count : {0, -1, 5}) {
     try {
       textureQuads(t.pow2, SamplerState{}, c, count, 0.0f, out);
       ADD_FAILURE() << "count " << count << " accepted";
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find("count " + std::to_string(count)), std::string::npos) << e.what();
+    }
+    try {
+      textureQuadsRed(t.pow2, SamplerState{}, c, count, 0.0f, red);
+      ADD_FAILURE() << "textureQuadsRed: count " << count << " accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("textureQuadsRed: count " + std::to_string(count)), std::string::npos)
+          << e.what();
     }
   }
 }

@@ -23,7 +23,7 @@ namespace texel::shaders {
 struct BlinnBumpPairInputs {
   const float* varyings[2];        // quad q's varyings across its lanes: float k of lane l at [4 k + l]
   int posW, normalW, tangentW;     // each vec3's first float in the varyings
-  const vec4* heights;             // red channels: d(uv) of the eight lanes, then d(uv + (D, 0)), d(uv + (0, D))
+  const float* heights;            // d(uv) of the eight lanes, then d(uv + (D, 0)), d(uv + (0, D))
   vec3 light, eye;                 // world space
   float strength;                  // k
   vec3 baseColor;

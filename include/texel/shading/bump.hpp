@@ -46,23 +46,23 @@ struct BlinnBump {
     const float hv = texture(*u.height, u.sampler, f, [&](const Varyings& w) { return w.uv + vec2(0, D); }).r;
     return lit(u, f.in(), h0, hu, hv);
   }
-  // The quad form: the three heights of every lane in one batch (textureQuads), then lit() on
-  // the four lanes at once.
+  // The quad form: the three heights of every lane in one batch (textureQuadsRed: d is the
+  // red channel), then lit() on the four lanes at once.
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
     vec2 at[12];  // uv, uv + (D, 0), uv + (0, D) of the four lanes
     q.inLanes(&Varyings::uv, at);
     offsetLookups(u, at, at + 4, at + 8, 4);
-    vec4 heights[12];
+    float heights[12];
     for (unsigned idle = ~q.lanes & 0xfu; idle; idle &= idle - 1) {  // read by litTerms, never written
       const int l = std::countr_zero(idle);
-      heights[l] = heights[4 + l] = heights[8 + l] = vec4(0.0f);
+      heights[l] = heights[4 + l] = heights[8 + l] = 0.0f;
     }
-    textureQuads(*u.height, u.sampler, at, 3, 0.0f, heights, q.lanes * 0x111u);
+    textureQuadsRed(*u.height, u.sampler, at, 3, 0.0f, heights, q.lanes * 0x111u);
     const QuadTerms t = litTerms(u, q, heights, heights + 4, heights + 8);
     litColor(u, q, t.diff, specularPow(t.nh, u.shininess, q.lanes), color);
   }
-  // The pair form: both quads' six lookups in two batches (uv and uv + (D, 0) of both, then
-  // uv + (0, D) of both), then the light: both quads' eight lanes at once on AVX2
+  // The pair form: both quads' six lookups (their red channels) in two batches (uv and
+  // uv + (D, 0) of both, then uv + (0, D) of both), then the light: both quads' eight lanes at once on AVX2
   // (blinn_bump_pair.hpp), else each quad's terms, the two independent chains side by side,
   // the specular powers in one loop and each quad's colours.
   static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
@@ -71,10 +71,10 @@ struct BlinnBump {
     p.quad[1].inLanes(&Varyings::uv, at + 4);
     offsetLookups(u, at, at + 8, at + 16, 8);
     const unsigned lanes = p.lanes();
-    vec4 heights[24];
+    alignas(32) float heights[24];
     for (unsigned idle = ~lanes & 0xffu; idle; idle &= idle - 1) {  // read by litTerms, never written
       const int l = std::countr_zero(idle);
-      heights[l] = heights[8 + l] = heights[16 + l] = vec4(0.0f);
+      heights[l] = heights[8 + l] = heights[16 + l] = 0.0f;
     }
     const BlinnBumpPairInputs in{{reinterpret_cast<const float*>(p.quad[0].varyingLanes),
                                   reinterpret_cast<const float*>(p.quad[1].varyingLanes)},
@@ -92,8 +92,8 @@ struct BlinnBump {
                                  u.shininess};
     BlinnBumpPairFrame frame;
     const bool eightLanes = blinnBumpFramePair(in, frame);  // before the lookups, which it overlaps
-    textureQuads(*u.height, u.sampler, at, 4, 0.0f, heights, lanes | lanes << 8);
-    textureQuads(*u.height, u.sampler, at + 16, 2, 0.0f, heights + 16, lanes);
+    textureQuadsRed(*u.height, u.sampler, at, 4, 0.0f, heights, lanes | lanes << 8);
+    textureQuadsRed(*u.height, u.sampler, at + 16, 2, 0.0f, heights + 16, lanes);
     if (eightLanes) {  // both quads' eight lanes at once (AVX2)
       blinnBumpLitPair(in, frame, lanes, color);
       return;
@@ -120,9 +120,9 @@ struct BlinnBump {
     Lanes4 diff, nh;
   };
   [[gnu::always_inline]] static QuadTerms litTerms(const Uniforms& u, const QuadFragment<Varyings>& q,
-                                                   const vec4 h0[4], const vec4 hu[4], const vec4 hv[4]) {
-    auto red = [](const vec4 h[4]) { return Lanes4::load(std::array<float, 4>{h[0].r, h[1].r, h[2].r, h[3].r}.data()); };
-    const Lanes4 r0 = red(h0), du = red(hu) - r0, dv = red(hv) - r0, zero = Lanes4::splat(0.0f);
+                                                   const float h0[4], const float hu[4], const float hv[4]) {
+    const Lanes4 r0 = Lanes4::load(h0), du = Lanes4::load(hu) - r0, dv = Lanes4::load(hv) - r0,
+                 zero = Lanes4::splat(0.0f);
     const Vec3x4 N = normalize(q.inQuad(&Varyings::normalW)), t = q.inQuad(&Varyings::tangentW);
     const Vec3x4 T = normalize(t - N * dot(N, t));
     const Vec3x4 Np = normalize(N - (T * du + cross(T, N) * dv) * Lanes4::splat(u.strength));

@@ -90,6 +90,11 @@ void textureQuadPair(const Texture2D& tex, const SamplerState& s, const vec2 c[8
 // levels in the pair kernel, GL_NEAREST quads sixteen lanes at once; the rest quad by quad.
 void textureQuads(const Texture2D& tex, const SamplerState& s, const vec2* c, int count, float bias, vec4* out,
                   unsigned lanes = 0xffffu);
+// textureQuads' red channel alone, for a shader that reads no other (a height map):
+// red[4 q + k] == out[4 q + k].r bit for bit, written for the lanes that run. Quads that all
+// read one level alone filter that channel alone, sixteen lanes at once.
+void textureQuadsRed(const Texture2D& tex, const SamplerState& s, const vec2* c, int count, float bias, float* red,
+                     unsigned lanes = 0xffffu);
 // Two quads of a cube map at once, out[4 q + k] == textureQuad(tex, s, r + 4 q, bias, ...)'s out[k].
 void textureQuadPair(const TextureCube& tex, const SamplerState& s, const vec3 r[8], float bias, vec4 out[8],
                      unsigned lanes = 0xffu);
