@@ -375,19 +375,29 @@ struct BatchLevels {
   }
 };
 
-// GL_LINEAR on one level for `count` quads (1 to 4), lane 4 m + k being quad m's lane k
-// (bilinearQuadBatch): footprints16 with the level in every quarter, then eq. 8.11's Q15 sum
-// as floats, each lane's own, as bilinearQuad's kernel gives them.
+// The footprints of `count` quads (1 to 4) on one level, lane 4 m + k being quad m's lane k:
+// `lanes` narrowed to the batch's, then footprints16 with the level in every quarter.
 template <bool RepeatPow2>
-[[gnu::always_inline]] TEXEL_AVX512 inline bool bilinearBatch(LevelRgba8 level, Wrap s, Wrap t, const vec2* c,
-                                                              int count, unsigned lanes, vec4* out) {
+[[gnu::always_inline]] TEXEL_AVX512 inline bool batchFootprints(LevelRgba8 level, Wrap s, Wrap t, const vec2* c,
+                                                                int count, unsigned& lanes, __m512i& t00,
+                                                                __m512i& t10, __m512i& t01, __m512i& t11, __m512& a,
+                                                                __m512& b) {
   __m512 cx, cy;
   batchCoordinates(c, count, cx, cy);
   const LevelRgba8 levels[4] = {level, level, level, level};
   lanes &= count == 4 ? 0xffffu : (1u << (4 * count)) - 1;
+  return footprints16<RepeatPow2>(levels, s, t, cx, cy, lanes, t00, t10, t01, t11, a, b);
+}
+
+// GL_LINEAR on one level for `count` quads (1 to 4), lane 4 m + k being quad m's lane k
+// (bilinearQuadBatch): batchFootprints, then eq. 8.11's Q15 sum
+// as floats, each lane's own, as bilinearQuad's kernel gives them.
+template <bool RepeatPow2>
+[[gnu::always_inline]] TEXEL_AVX512 inline bool bilinearBatch(LevelRgba8 level, Wrap s, Wrap t, const vec2* c,
+                                                              int count, unsigned lanes, vec4* out) {
   __m512i t00, t10, t01, t11;
   __m512 a, b;
-  if (!footprints16<RepeatPow2>(levels, s, t, cx, cy, lanes, t00, t10, t01, t11, a, b)) return false;
+  if (!batchFootprints<RepeatPow2>(level, s, t, c, count, lanes, t00, t10, t01, t11, a, b)) return false;
   __m512i sumLow, sumHigh;
   filterQ15(t00, t10, t01, t11, a, b, sumLow, sumHigh);
   // As floats: quarters 0, 1 of sumLow are lanes 0, 1 and 4, 5; quarters 2, 3 lanes 8, 9 and
@@ -422,13 +432,9 @@ template <bool RepeatPow2>
 template <bool RepeatPow2>
 [[gnu::always_inline]] TEXEL_AVX512 inline bool bilinearBatchRed(LevelRgba8 level, Wrap s, Wrap t, const vec2* c,
                                                                  int count, unsigned lanes, float* red) {
-  __m512 cx, cy;
-  batchCoordinates(c, count, cx, cy);
-  const LevelRgba8 levels[4] = {level, level, level, level};
-  lanes &= count == 4 ? 0xffffu : (1u << (4 * count)) - 1;
   __m512i t00, t10, t01, t11;
   __m512 a, b;
-  if (!footprints16<RepeatPow2>(levels, s, t, cx, cy, lanes, t00, t10, t01, t11, a, b)) return false;
+  if (!batchFootprints<RepeatPow2>(level, s, t, c, count, lanes, t00, t10, t01, t11, a, b)) return false;
   // filterQ15's fractions: a and b in [0, 1) times 2^15, below 2^15, so the low 16 bits alone.
   const __m512 scale = _mm512_set1_ps(32768.0f);
   const __m512i wa = _mm512_cvttps_epi32(_mm512_mul_ps(a, scale)), wb = _mm512_cvttps_epi32(_mm512_mul_ps(b, scale));
