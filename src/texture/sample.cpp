@@ -792,8 +792,9 @@ template <int Count>
 }
 
 template <int Count>
-void sampleQuadBatchAt(const Texture& tex, const SamplerState& s, const vec2* c, float bias, unsigned lanes,
-                       const QuadLevels m[Count], vec4* out);
+[[gnu::always_inline]] inline void sampleQuadBatchAt(const Texture& tex, const SamplerState& s, const vec2* c,
+                                                     float bias, unsigned lanes, const QuadLevels m[Count],
+                                                     vec4* out);
 
 // Count quads (3 or 4; two are sampleQuadPair2D's) on one texture and sampler, quad q's lanes
 // c[4q .. 4q + 3] and bits 4q .. 4q + 3 of `lanes`, each exactly as sampleQuad2D. In the
@@ -815,10 +816,12 @@ void sampleQuadBatch2D(const Texture& tex, const SamplerState& s, const vec2* c,
   sampleQuadBatchAt<Count>(tex, s, c, bias, lanes, m, out);
 }
 
-// sampleQuadBatch2D in the common case once its levels m are chosen.
+// sampleQuadBatch2D in the common case once its levels m are chosen (inlined: a call between
+// the level choice and the kernels made `plane` 3.5 % slower).
 template <int Count>
-void sampleQuadBatchAt(const Texture& tex, const SamplerState& s, const vec2* c, float bias, unsigned lanes,
-                       const QuadLevels m[Count], vec4* out) {
+[[gnu::always_inline]] inline void sampleQuadBatchAt(const Texture& tex, const SamplerState& s, const vec2* c,
+                                                     float bias, unsigned lanes, const QuadLevels m[Count],
+                                                     vec4* out) {
   auto quadLanes = [lanes](int q) { return (lanes >> (4 * q)) & 0xfu; };
   const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
   unsigned done = 0;  // bit q: quad q written
@@ -849,8 +852,8 @@ void sampleQuadBatchAt(const Texture& tex, const SamplerState& s, const vec2* c,
   }
 }
 
-void sampleQuadPairAt(const Texture& tex, const SamplerState& s, const vec2 c[8], float bias, unsigned lanes,
-                      const QuadLevels m[2], vec4 out[8]);
+[[gnu::always_inline]] inline void sampleQuadPairAt(const Texture& tex, const SamplerState& s, const vec2 c[8],
+                                                    float bias, unsigned lanes, const QuadLevels m[2], vec4 out[8]);
 
 // Two quads (lanes 0-3 and 4-7), as sampleQuadBatch2D<2> but written out: the pair kernel's
 // case first, in the fewest instructions (plane's common case; the loops of the general batch
@@ -870,9 +873,11 @@ void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8]
   sampleQuadPairAt(tex, s, c, bias, lanes, m, out);
 }
 
-// sampleQuadPair2D in the common case once its levels m are chosen.
-void sampleQuadPairAt(const Texture& tex, const SamplerState& s, const vec2 c[8], float bias, unsigned lanes,
-                      const QuadLevels m[2], vec4 out[8]) {
+// sampleQuadPair2D in the common case once its levels m are chosen (inlined, as
+// sampleQuadBatchAt).
+[[gnu::always_inline]] inline void sampleQuadPairAt(const Texture& tex, const SamplerState& s, const vec2 c[8],
+                                                    float bias, unsigned lanes, const QuadLevels m[2],
+                                                    vec4 out[8]) {
   const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
   if (m[0].blended && m[1].blended) {
     const TextureLevel* l[4] = {&tex.levelInUse(m[0].level), &tex.levelInUse(m[0].level + 1),
