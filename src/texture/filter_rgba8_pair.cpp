@@ -341,13 +341,14 @@ template <bool RepeatPow2>
   return true;
 }
 
+// One quad's coordinates in both halves.
+[[gnu::always_inline]] TEXEL_AVX512 inline __m512 twice(__m256 quad) {
+  return _mm512_insertf32x8(_mm512_castps256_ps512(quad), quad, 1);
+}
 // The coordinates of `count` quads (1 to 4; c holds 4 count elements),
 // lane 4 m + k being quad m's lane k: cx, cy. The slots past `count` repeat a quad that is
 // there (2 for 3, else 0): their texels are never stored, but a slot of zeros would wrap
 // between its two texels (i0 = -1) and so cost the whole batch its texel pairs by one load.
-[[gnu::always_inline]] TEXEL_AVX512 inline __m512 twice(__m256 quad) {
-  return _mm512_insertf32x8(_mm512_castps256_ps512(quad), quad, 1);
-}
 [[gnu::always_inline]] TEXEL_AVX512 inline void batchCoordinates(const vec2* c, int count, __m512& cx, __m512& cy) {
   const __m512 xy0 = count >= 2 ? quadPairCoordinates(c, true) : twice(quadCoordinates(c));  // quads 0, 1
   const __m512 xy1 = count == 4 ? quadPairCoordinates(c + 8, true)
@@ -390,8 +391,8 @@ template <bool RepeatPow2>
 }
 
 // GL_LINEAR on one level for `count` quads (1 to 4), lane 4 m + k being quad m's lane k
-// (bilinearQuadBatch): batchFootprints, then eq. 8.11's Q15 sum
-// as floats, each lane's own, as bilinearQuad's kernel gives them.
+// (bilinearQuadBatch): batchFootprints, then eq. 8.11's Q15 sum as floats, each lane's own,
+// as bilinearQuad's kernel gives them.
 template <bool RepeatPow2>
 [[gnu::always_inline]] TEXEL_AVX512 inline bool bilinearBatch(LevelRgba8 level, Wrap s, Wrap t, const vec2* c,
                                                               int count, unsigned lanes, vec4* out) {
