@@ -647,11 +647,32 @@ template <int Count>
   quadLambdas<Count>(tex, s, c, bias, [&](int q, float lambda) { m[q] = levelsAt(tex, lambda); });
 }
 
+// The first level from which a quad's lookup is one value (Texture::uniformFrom), or past the
+// last where none is or a wrap mode may bring in the border colour (GL_CLAMP_TO_BORDER).
+[[gnu::always_inline]] inline int uniformLevels(const Texture& tex, const SamplerState& s) {
+  const bool border = s.wrapS == Wrap::ClampToBorder || s.wrapT == Wrap::ClampToBorder;
+  return border ? 1 << 30 : tex.uniformFrom();
+}
+// A quad's lookup at levels m from uniformLevels on: eq. 8.11's weights sum to one, and the
+// kernels' Q15 lerps of equal values are exact, so each level gives the texel's value wherever
+// the coordinates fall; eq. 8.13 blends it with itself in float as the kernels do, for the
+// same bits.
+[[gnu::always_inline]] inline void sampleUniformLevels(const Texture& tex, const QuadLevels& m, unsigned lanes,
+                                                       vec4 out[4]) {
+  const vec4 v = filter::decodeRgba8(tex.uniformTexel());
+  const vec4 value = m.blended ? (1.0f - m.weight) * v + m.weight * v : v;
+  for (unsigned running = lanes; running; running &= running - 1) out[std::countr_zero(running)] = value;
+}
+
 // sampleQuad2D in the common case (commonTrilinear) at the levels m: both levels' footprints
 // in one kernel, or one level's. Returns false, having written nothing, where the kernels
 // cannot take a coordinate.
 [[gnu::always_inline]] inline bool sampleQuadLevels(const Texture& tex, const SamplerState& s, const QuadLevels& m,
                                                     const vec2 c[4], unsigned lanes, vec4 out[4]) {
+  if (m.level >= uniformLevels(tex, s)) {
+    sampleUniformLevels(tex, m, lanes, out);
+    return true;
+  }
   const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
   const TextureLevel& lower = tex.levelInUse(m.level);
   if (m.blended) {  // eq. 8.13: both levels' footprints in one kernel
@@ -825,8 +846,10 @@ template <int Count>
   auto quadLanes = [lanes](int q) { return (lanes >> (4 * q)) & 0xfu; };
   const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
   unsigned done = 0;  // bit q: quad q written
+  const int uniformFrom = uniformLevels(tex, s);
   for (int q = 0; q + 1 < Count; q += 2) {
     if (!m[q].blended || !m[q + 1].blended) continue;
+    if (m[q].level >= uniformFrom || m[q + 1].level >= uniformFrom) continue;  // sampleQuadLevels' one value
     const TextureLevel* l[4] = {&tex.levelInUse(m[q].level), &tex.levelInUse(m[q].level + 1),
                                 &tex.levelInUse(m[q + 1].level), &tex.levelInUse(m[q + 1].level + 1)};
     const filter::LevelRgba8 levels[4] = {{l[0]->texels.data(), l[0]->width, l[0]->height},
@@ -840,7 +863,7 @@ template <int Count>
   if (done == 0) {
     bool oneLevel = true;
     for (int q = 0; q < Count; ++q) oneLevel = oneLevel && !m[q].blended && m[q].level == m[0].level;
-    if (oneLevel) {
+    if (oneLevel && m[0].level < uniformFrom) {
       const TextureLevel& l = tex.levelInUse(m[0].level);
       if (filter::bilinearQuadBatch({l.texels.data(), l.width, l.height}, wrap, c, Count, lanes, out)) return;
     }
@@ -879,7 +902,9 @@ void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8]
                                                     float bias, unsigned lanes, const QuadLevels m[2],
                                                     vec4 out[8]) {
   const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
-  if (m[0].blended && m[1].blended) {
+  const int uniformFrom = uniformLevels(tex, s);
+  const bool oneValue = m[0].level >= uniformFrom || m[1].level >= uniformFrom;  // sampleQuadLevels' for either
+  if (!oneValue && m[0].blended && m[1].blended) {
     const TextureLevel* l[4] = {&tex.levelInUse(m[0].level), &tex.levelInUse(m[0].level + 1),
                                 &tex.levelInUse(m[1].level), &tex.levelInUse(m[1].level + 1)};
     const filter::LevelRgba8 levels[4] = {{l[0]->texels.data(), l[0]->width, l[0]->height},
@@ -888,7 +913,7 @@ void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8]
                                           {l[3]->texels.data(), l[3]->width, l[3]->height}};
     const float weight[2] = {m[0].weight, m[1].weight};
     if (filter::trilinearQuadPair(levels, wrap, weight, c, lanes, out)) return;
-  } else if (!m[0].blended && !m[1].blended) {  // a level each: magnified, or past the last
+  } else if (!oneValue && !m[0].blended && !m[1].blended) {  // a level each: magnified, or past the last
     const TextureLevel &l0 = tex.levelInUse(m[0].level), &l1 = tex.levelInUse(m[1].level);
     const filter::LevelRgba8 levels[2] = {{l0.texels.data(), l0.width, l0.height},
                                           {l1.texels.data(), l1.width, l1.height}};

@@ -47,6 +47,11 @@ vec4 restrictTo(vec4 c, int channels) {
   return c;
 }
 
+// Whether every texel holds one value (TextureLevel::uniform); stops at the first that differs.
+bool oneValue(const std::vector<uint32_t>& texels) {
+  return !texels.empty() && std::all_of(texels.begin(), texels.end(), [&](uint32_t t) { return t == texels[0]; });
+}
+
 }  // namespace
 
 size_t Texture::memoryBudget() { return gMemoryBudget.load(); }
@@ -74,10 +79,18 @@ void Texture::levelsChanged() {
   const int n = levelCount();
   lastLevel_ = n == 0 ? 0 : std::max(std::min(baseLevel_, n - 1), std::min(maxLevel_, n - 1));
   pow2Levels_ = false;
+  uniformFrom_ = 1 << 30;
   if (n == 0 || baseLevel_ >= n) {
     mipmapComplete_ = false;
     return;
   }
+  // The uniform levels at the end of the chain in use, all of the last one's value.
+  for (int i = lastLevel_; i >= baseLevel_; --i) {
+    const TextureLevel& l = levels_[size_t(i)];
+    if (!l.uniform || l.texels[0] != levels_[size_t(lastLevel_)].texels[0]) break;
+    uniformFrom_ = i;
+  }
+  uniformTexel_ = uniformFrom_ <= lastLevel_ ? levels_[size_t(lastLevel_)].texels[0] : 0;
   pow2Levels_ = true;
   for (int i = baseLevel_; i <= lastLevel_; ++i) {
     const TextureLevel& l = levels_[size_t(i)];
@@ -147,8 +160,9 @@ void Texture::specify8(int level, int w, int h, int d, std::vector<uint32_t> rgb
   if (n < 4)
     for (uint32_t& p : rgba8)
       p = pack8(channel(p, 0), n > 1 ? channel(p, 1) : 0, n > 2 ? channel(p, 2) : 0, 255);
+  const bool uniform = oneValue(rgba8);
   levels_.resize(size_t(level));
-  levels_.push_back({w, h, d, std::move(rgba8), {}});
+  levels_.push_back({w, h, d, std::move(rgba8), {}, uniform});
   levelsChanged();
 }
 
@@ -176,6 +190,7 @@ void Texture::specify(int level, int w, int h, int d, std::span<const vec4> rgba
       const vec4 c = restrictTo(rgba[i], f.channels);
       l.texels[i] = pack8(unorm8(c.r), unorm8(c.g), unorm8(c.b), unorm8(c.a));
     }
+    l.uniform = oneValue(l.texels);
   }
   levels_.resize(size_t(level));
   levels_.push_back(std::move(l));

@@ -37,6 +37,7 @@ struct TextureLevel {
   int width = 0, height = 0, depth = 0;  // depth: 3D depth, array layers, or 6 cube faces
   std::vector<uint32_t> texels;          // 8-bit formats: RGBA8, R in the low byte
   std::vector<vec4> texelsF;             // float formats
+  bool uniform = false;                  // 8-bit formats: every texel holds one value (set as the level is given)
 
   size_t index(int x, int y, int z = 0) const {
     return (size_t(z) * size_t(height) + size_t(y)) * size_t(width) + size_t(x);
@@ -84,6 +85,13 @@ class Texture {
   // level(i) without the bounds check, for i in [baseLevel(), lastLevel()] of a texture
   // with levels.
   const TextureLevel& levelInUse(int i) const { return levels_[size_t(i)]; }
+  // The first level in use from which every level to the last holds one and the same texel
+  // value, uniformTexel(), as the deep levels of a periodic image's mipmap and any 1x1 level do
+  // (8-bit formats); past lastLevel() where the last level's texels differ. Filtering such
+  // levels (eq. 8.11, 8.13) gives that value at any coordinate unless a border texel enters.
+  // Decided when the levels change.
+  int uniformFrom() const { return uniformFrom_; }
+  uint32_t uniformTexel() const { return uniformTexel_; }
 
   // glGenerateMipmap (§8.14.4): levels base+1 .. down to 1x1(x1), each the 2x2(x2) box
   // average of its parent (8-bit formats rounded to nearest, (a + b + c + d + 2) >> 2; sRGB
@@ -121,6 +129,8 @@ class Texture {
   int lastLevel_ = 0;
   bool mipmapComplete_ = false;
   bool pow2Levels_ = false;
+  int uniformFrom_ = 1 << 30;
+  uint32_t uniformTexel_ = 0;
 };
 
 class Texture1D : public Texture {
