@@ -507,10 +507,28 @@ bool nearestBlendedQuads(const Texture& tex, const SamplerState& s, const MipCho
   return true;
 }
 
+// The first level from which a quad's lookup is one value (Texture::uniformFrom), or past the
+// last where none is or a wrap mode may bring in the border colour (GL_CLAMP_TO_BORDER).
+[[gnu::always_inline]] inline int uniformLevels(const Texture& tex, const SamplerState& s) {
+  const bool border = s.wrapS == Wrap::ClampToBorder || s.wrapT == Wrap::ClampToBorder;
+  return border ? 1 << 30 : tex.uniformFrom();
+}
+// A quad's lookup on levels from uniformLevels on, blended or not by eq. 8.13 with `weight`:
+// GL_NEAREST reads the one value, eq. 8.11's weights sum to one and the kernels' Q15 lerps of
+// equal values are exact, so each level gives the texel's value wherever the coordinates fall;
+// eq. 8.13 blends it with itself in float as the kernels do, for the same bits.
+[[gnu::always_inline]] inline void sampleUniformLevels(const Texture& tex, bool blended, float weight,
+                                                       unsigned lanes, vec4 out[4]) {
+  const vec4 v = filter::decodeRgba8(tex.uniformTexel());
+  const vec4 value = blended ? (1.0f - weight) * v + weight * v : v;
+  for (unsigned running = lanes; running; running &= running - 1) out[std::countr_zero(running)] = value;
+}
+
 // sampleChosen for the lanes of a quad on an RGBA8 texture: both levels' footprints in one
 // kernel where it can, else each level's four at a time, blended as sampleChosen blends.
 void sampleChosenQuadRgba8(const Texture& tex, const SamplerState& s, const MipChoice& m, const vec2 c[4],
                            unsigned lanes, vec4 out[4]) {
+  if (m.level >= uniformLevels(tex, s)) return sampleUniformLevels(tex, m.next >= 0, m.weight, lanes, out);
   const TextureLevel& lower = tex.level(m.level);
   if (m.next >= 0 && m.linear) {
     const TextureLevel& upper = tex.level(m.next);
@@ -647,30 +665,13 @@ template <int Count>
   quadLambdas<Count>(tex, s, c, bias, [&](int q, float lambda) { m[q] = levelsAt(tex, lambda); });
 }
 
-// The first level from which a quad's lookup is one value (Texture::uniformFrom), or past the
-// last where none is or a wrap mode may bring in the border colour (GL_CLAMP_TO_BORDER).
-[[gnu::always_inline]] inline int uniformLevels(const Texture& tex, const SamplerState& s) {
-  const bool border = s.wrapS == Wrap::ClampToBorder || s.wrapT == Wrap::ClampToBorder;
-  return border ? 1 << 30 : tex.uniformFrom();
-}
-// A quad's lookup at levels m from uniformLevels on: eq. 8.11's weights sum to one, and the
-// kernels' Q15 lerps of equal values are exact, so each level gives the texel's value wherever
-// the coordinates fall; eq. 8.13 blends it with itself in float as the kernels do, for the
-// same bits.
-[[gnu::always_inline]] inline void sampleUniformLevels(const Texture& tex, const QuadLevels& m, unsigned lanes,
-                                                       vec4 out[4]) {
-  const vec4 v = filter::decodeRgba8(tex.uniformTexel());
-  const vec4 value = m.blended ? (1.0f - m.weight) * v + m.weight * v : v;
-  for (unsigned running = lanes; running; running &= running - 1) out[std::countr_zero(running)] = value;
-}
-
 // sampleQuad2D in the common case (commonTrilinear) at the levels m: both levels' footprints
 // in one kernel, or one level's. Returns false, having written nothing, where the kernels
 // cannot take a coordinate.
 [[gnu::always_inline]] inline bool sampleQuadLevels(const Texture& tex, const SamplerState& s, const QuadLevels& m,
                                                     const vec2 c[4], unsigned lanes, vec4 out[4]) {
   if (m.level >= uniformLevels(tex, s)) {
-    sampleUniformLevels(tex, m, lanes, out);
+    sampleUniformLevels(tex, m.blended, m.weight, lanes, out);
     return true;
   }
   const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
@@ -784,6 +785,13 @@ template <int Count>
     for (int q = 0; q < Count; ++q) m[q] = baseChoice(tex, s);
   } else {
     quadLambdas<Count>(tex, s, c, bias, [&](int q, float l) { m[q] = mipAt(tex, s, l); });
+  }
+  const int uniformFrom = uniformLevels(tex, s);
+  bool anyUniform = false;
+  for (int q = 0; q < Count; ++q) anyUniform = anyUniform || m[q].level >= uniformFrom;
+  if (anyUniform) {  // quad by quad: those on levels of one value are not filtered
+    for (int q = 0; q < Count; ++q) sampleChosenQuadRgba8(tex, s, m[q], c + 4 * q, (lanes >> (4 * q)) & 0xfu, out + 4 * q);
+    return;
   }
   filter::LevelRgba8 levels[Count];
   bool single = true, sameLevel = true, pow2 = true;

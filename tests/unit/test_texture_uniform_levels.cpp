@@ -88,7 +88,7 @@ const vec4 kUnwritten(-7.0f, 3.5f, -0.0f, 1e30f);
 
 // Quads whose lambda runs from magnified to past the last level, more of them on the uniform
 // levels, on a checker whose levels 3 to 6 are flat: textureQuad, textureQuadPair and
-// textureQuads of 3 and 4 quads, each lane as its textureGrad.
+// textureQuads of 3 and 4 quads, each lane as its textureGrad, for every mipmapped filter.
 TEST(TextureUniformLevels, QuadLookupsOnUniformLevelsEqualEachLanesTextureGrad) {
   LevelGuard guard;
   Texture2D tex = checker(64, 4, kWhite, rgba8(40, 60, 200, 255));
@@ -96,12 +96,21 @@ TEST(TextureUniformLevels, QuadLookupsOnUniformLevelsEqualEachLanesTextureGrad) 
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> coord(-2.0f, 3.0f), log2Size(-1.0f, 8.0f), angle(0.0f, 6.2831853f),
       ratio(0.2f, 1.0f), unit(0.0f, 1.0f);
-  std::vector<SamplerState> states(5);  // trilinear, GL_REPEAT and other wraps, with a bias
+  // Trilinear with GL_REPEAT and other wraps and a bias, then the other mipmapped filters and
+  // anisotropy (each probe a quad lookup).
+  std::vector<SamplerState> states(10);
   states[1].wrapS = states[1].wrapT = Wrap::ClampToEdge;
   states[2].wrapS = states[2].wrapT = Wrap::MirroredRepeat;
   states[3].wrapS = Wrap::ClampToBorder;  // the border colour enters: not one value
   states[3].borderColor = vec4(0.25f, 0.5f, 0.75f, 1.0f);
   states[4].lodBias = 1.5f;
+  states[5].minFilter = MinFilter::NearestMipmapNearest;
+  states[6].minFilter = MinFilter::LinearMipmapNearest;
+  states[7].minFilter = MinFilter::NearestMipmapLinear;
+  states[7].magFilter = MagFilter::Nearest;
+  states[8].maxAnisotropy = 4.0f;
+  states[9].minFilter = MinFilter::NearestMipmapLinear;
+  states[9].wrapT = Wrap::ClampToBorder;
   int onUniform = 0, total = 0;
   for (int round = 0; round < 2; ++round) {
     if (round == 1) tex.setMaxLevel(4);  // the last level in use is flat, past it nothing
@@ -129,7 +138,7 @@ TEST(TextureUniformLevels, QuadLookupsOnUniformLevelsEqualEachLanesTextureGrad) 
             const vec2* quad = &c[size_t(4 * q)];
             const vec2 dPdx = quad[1] - quad[0], dPdy = quad[0] - quad[2];
             const vec2 rho = vec2(std::sqrt(dot(dPdx * 64.0f, dPdx * 64.0f)), std::sqrt(dot(dPdy * 64.0f, dPdy * 64.0f)));
-            const bool uniform = std::log2(std::max(rho.x, rho.y)) + s.lodBias >= 3.05f;
+            const bool uniform = std::log2(std::max(rho.x, rho.y)) + s.lodBias >= 3.55f;
             for (int k = 4 * q; k < 4 * q + 4; ++k) {
               const vec4 want = lanes & (1u << k) ? textureGrad(tex, s, c[size_t(k)], dPdx, dPdy, 0.0f) : kUnwritten;
               ASSERT_TRUE(sameBits(out[size_t(k)], want))
