@@ -961,19 +961,21 @@ int arrayLayer(const Texture2DArray& tex, float r) {  // §8.14.2: max(0, min(d 
 
 // --- cube maps --------------------------------------------------------------------------------
 // lambda from the face coordinates' derivatives: s = (sc / |ma| + 1) / 2, so
-// ds = (dsc |ma| - sc d|ma|) / (2 ma^2), and likewise for t.
+// ds = (dsc |ma| - sc d|ma|) / (2 ma^2), and likewise for t; in texels of the base level (n a
+// side), each difference times n / (2 ma^2), which is computed as (1/|ma|)^2 (n/2) from the
+// projection's reciprocal: no division of its own (the quad forms below compute it so too).
 float cubeLambda(const TextureCube& tex, const SamplerState& s, vec3 r, vec3 dx, vec3 dy) {
   const int f = cube::selectFace(r);
   const cube::FaceAxes& a = cube::kFaces[f];
   const float ma = std::abs(r[a.ma]);
   if (!(ma > 0.0f)) return 0.0f;
   const float sc = a.scSign * r[a.sc], tc = a.tcSign * r[a.tc];
+  const float inv = 1.0f / ma, scale = inv * inv * (0.5f * float(tex.size(tex.baseLevel())));
   auto d = [&](vec3 dr) {
     const float dma = a.maSign * dr[a.ma], dsc = a.scSign * dr[a.sc], dtc = a.tcSign * dr[a.tc];
-    return vec2(dsc * ma - sc * dma, dtc * ma - tc * dma) / (2.0f * ma * ma);
+    return vec2(dsc * ma - sc * dma, dtc * ma - tc * dma) * scale;
   };
-  const float n = float(tex.size(tex.baseLevel()));
-  const vec2 sx = d(dx) * n, sy = d(dy) * n;
+  const vec2 sx = d(dx), sy = d(dy);
   return log2Rho(s, std::max(dot(sx, sx), dot(sy, sy)));
 }
 
@@ -1064,12 +1066,12 @@ CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const Vec3x4& r, bool withLa
     zero.store(f.rho2);
     return f;
   }
-  // cubeLambda: ds = (dsc |ma| - sc d|ma|) / (2 ma^2), likewise dt, scaled by the base size.
-  const Lanes4 denominator = Lanes4::splat(2.0f) * ma * ma, n = Lanes4::splat(float(tex.size(tex.baseLevel())));
+  // cubeLambda: ds = (dsc |ma| - sc d|ma|) n / (2 ma^2), likewise dt, n / (2 ma^2) as (1/|ma|)^2 (n/2).
+  const Lanes4 scale = inv * inv * Lanes4::splat(0.5f * float(tex.size(tex.baseLevel())));
   auto squaredLength = [&](const Vec3x4& d) {
     const Lanes4 x = d.x, y = d.y, z = d.z;
     const Lanes4 dma = maSign * pick(x, y, z, 0), dsc = scSign * pick(x, y, z, 1), dtc = tcSign * pick(x, y, z, 2);
-    const Lanes4 u = (dsc * ma - sc * dma) / denominator * n, v = (dtc * ma - tc * dma) / denominator * n;
+    const Lanes4 u = (dsc * ma - sc * dma) * scale, v = (dtc * ma - tc * dma) * scale;
     return u * u + v * v;
   };
   const CubeQuadDerivatives d = CubeQuadDerivatives::of(r);
@@ -1149,8 +1151,7 @@ TEXEL_AVX2 void cubePairFacesAvx2(const TextureCube& tex, const Vec3x4 r[2], boo
     return;
   }
   // cubeLambda's rho^2 from each quad's derivatives dPdx = r1 - r0, dPdy = r0 - r2
-  const __m256 denominator = _mm256_mul_ps(_mm256_mul_ps(_mm256_set1_ps(2.0f), ma), ma);
-  const __m256 n = _mm256_set1_ps(float(tex.size(tex.baseLevel())));
+  const __m256 scale = _mm256_mul_ps(_mm256_mul_ps(inv, inv), _mm256_set1_ps(0.5f * float(tex.size(tex.baseLevel()))));
   __m256 length[2];
   for (int k = 0; k < 2; ++k) {
     auto d = [k](__m256 v) TEXEL_AVX2 {
@@ -1161,8 +1162,7 @@ TEXEL_AVX2 void cubePairFacesAvx2(const TextureCube& tex, const Vec3x4 r[2], boo
                  dtc = _mm256_mul_ps(axes.tcSign, axes.tc(y, z));
     const __m256 du = _mm256_sub_ps(_mm256_mul_ps(dsc, ma), _mm256_mul_ps(sc, dma));
     const __m256 dv = _mm256_sub_ps(_mm256_mul_ps(dtc, ma), _mm256_mul_ps(tc, dma));
-    const __m256 u = _mm256_mul_ps(_mm256_div_ps(du, denominator), n);
-    const __m256 v = _mm256_mul_ps(_mm256_div_ps(dv, denominator), n);
+    const __m256 u = _mm256_mul_ps(du, scale), v = _mm256_mul_ps(dv, scale);
     length[k] = _mm256_add_ps(_mm256_mul_ps(u, u), _mm256_mul_ps(v, v));
   }
   // maxOf(dx's, dy's): select(a < b, b, a)
