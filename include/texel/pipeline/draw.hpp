@@ -369,7 +369,8 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   }, Schedule::ByThread);
   if (store.empty()) return;
 
-  // --- Rasterization: a tile per task; within a tile, triangles in submission order. ---
+  // --- Rasterization: a tile per task, each thread a band of tiles first (ByThread, as the
+  // --- stages above); within a tile, triangles in submission order. ---
   // The deferred clears (Framebuffer::clearColor, clearDepth) are carried out here, on every
   // tile (the clears cover the whole framebuffer): a tile with triangles is cleared in its
   // task's tile buffer, rasterized there while it stays in cache and written back by
@@ -411,7 +412,7 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
       for (uint32_t name : bin) raster::rasterizeTriangle<Shader, N>(triangleOf(name), r, st, uniforms, target);
     }();
     if (deferred.any()) buffer.store(fb, x0, y0, x1, y1);
-  });
+  }, Schedule::ByThread);
 }
 
 }  // namespace texel

@@ -11,7 +11,11 @@
 // out one at a time instead, half of a core's writes land on lines that the other core
 // wrote or read last; where the cores share no cache (the 2-core development VM at times),
 // the vertex stage of `cubes` (153,600 vertices) then took as long on two threads as on one
-// (2.3 against 2.5 ms; 1.4 ms by thread).
+// (2.3 against 2.5 ms; 1.4 ms by thread). A draw's tiles go ByThread too: each thread starts
+// on a band of the framebuffer of its own, the counter's cache line no longer passes between
+// the cores for every tile, and the leftovers, taken one at a time from the other shares,
+// keep the threads busy where the tiles' costs differ (round 19, at two threads: `cubes`
+// 1.4-1.6 % and `envmap` 0.7-1.1 % faster, `plane` and `bump` 0-2 %).
 #pragma once
 
 #include <atomic>
@@ -27,7 +31,7 @@ namespace texel {
 
 // How parallelFor shares out its indices (see the file comment).
 enum class Schedule {
-  Shared,    // one at a time, to whichever thread asks next: the tiles, whose costs differ
+  Shared,    // one at a time, to whichever thread asks next
   ByThread,  // thread k's contiguous share first, then the others' leftovers
 };
 
