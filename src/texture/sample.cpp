@@ -565,7 +565,30 @@ struct QuadLevels {
   int level;
   float weight;
   bool blended;
+  // The level that rho^2's exponent alone gives, base + (e >> 1) for rho^2 = m 2^e (-1 where
+  // quadLambdas made none): floor(lambda) where there is no bias and no clamp, and lambda
+  // blends two levels (0.5 (e + m - 1) with 1 <= m < 2 lies in [e >> 1, (e >> 1) + 1)). Made
+  // by three integer operations on rho^2's bits rather than lambda's dozen float operations
+  // and the level's tests, it lets the level's texels be loaded while lambda is still being
+  // made; the kernels take it only where it equals `level` (levelsGuessed), so the result is
+  // the same.
+  int guess = -1;
 };
+// Whether both quads of a pair blend two levels and each guessed its level right.
+[[gnu::always_inline]] inline bool levelsGuessed(const QuadLevels& a, const QuadLevels& b) {
+  return a.blended && b.blended && a.guess == a.level && b.guess == b.level;
+}
+// The guessed level to index with where levelsGuessed holds, taken before that test: through
+// an empty volatile asm (which the compiler must run where it stands, and whose result it
+// cannot see through), so that knowing guess == level after the test, it cannot index with
+// `level` instead and so wait for lambda after all.
+[[gnu::always_inline]] inline int guessedLevel(const QuadLevels& m) {
+  int level = m.guess;
+#if defined(__GNUC__)
+  asm volatile("" : "+r"(level));
+#endif
+  return level;
+}
 // The levels at lambda, clamped already (chooseMip's split, eq. 8.13).
 [[gnu::always_inline]] inline QuadLevels levelsAt(const Texture& tex, float lambda) {
   const int base = tex.baseLevel(), last = tex.lastLevel();
@@ -621,9 +644,10 @@ struct QuadLevels {
 // derivatives' x in one register and y in another, two quads to a register, rho^2 as std::max
 // picks it, log2Rho's fastlog2, the bias, the NaN and std::clamp (std::min(std::max(v, lo),
 // hi)). Where a rho^2 is not a positive normal float, or the sampler asks for the exact log2,
-// quadLambda. Each quad's lambda goes to sink(q, lambda) as it is made (through an array, the
-// pair's levels were measured 2 % slower on plane).
-template <int Count, class Sink>
+// quadLambda. Each quad's lambda goes to sink(q, lambda, guess) as it is made (through an
+// array, the pair's levels were measured 2 % slower on plane), with QuadLevels::guess's level
+// where Guess is set (-1 where not, or from quadLambda).
+template <int Count, bool Guess, class Sink>
 [[gnu::always_inline]] inline void quadLambdas(const Texture& tex, const SamplerState& s, const vec2* c, float bias,
                                                Sink&& sink) {
   static_assert(Count >= 2 && Count <= 4);
@@ -651,18 +675,31 @@ template <int Count, class Sink>
       lambda = _mm_min_ps(_mm_set1_ps(s.maxLod), _mm_max_ps(_mm_set1_ps(s.minLod), lambda));
       alignas(16) float l[4];
       _mm_store_ps(l, lambda);
-      for (int q = 0; q < Count; ++q) sink(q, l[q]);
+      if constexpr (Guess) {
+        // QuadLevels::guess: base + (e >> 1), e the exponent's arithmetic shift (floor(e / 2)).
+        const __m128i guess = _mm_add_epi32(
+            _mm_srai_epi32(_mm_sub_epi32(_mm_srli_epi32(bits, 23), _mm_set1_epi32(127)), 1),
+            _mm_set1_epi32(tex.baseLevel()));
+        alignas(16) int g[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(g), guess);
+        for (int q = 0; q < Count; ++q) sink(q, l[q], g[q]);
+      } else {
+        for (int q = 0; q < Count; ++q) sink(q, l[q], -1);
+      }
       return;
     }
   }
 #endif
-  for (int q = 0; q < Count; ++q) sink(q, quadLambda(tex, s, c + 4 * q, bias));
+  for (int q = 0; q < Count; ++q) sink(q, quadLambda(tex, s, c + 4 * q, bias), -1);
 }
 // quadLevels of Count quads, their lambdas side by side (quadLambdas).
-template <int Count>
+template <int Count, bool Guess = true>
 [[gnu::always_inline]] inline void quadLevelsBatch(const Texture& tex, const SamplerState& s, const vec2* c,
                                                    float bias, QuadLevels m[Count]) {
-  quadLambdas<Count>(tex, s, c, bias, [&](int q, float lambda) { m[q] = levelsAt(tex, lambda); });
+  quadLambdas<Count, Guess>(tex, s, c, bias, [&](int q, float lambda, int guess) {
+    m[q] = levelsAt(tex, lambda);
+    m[q].guess = guess;
+  });
 }
 
 // sampleQuad2D in the common case (commonTrilinear) at the levels m: both levels' footprints
@@ -784,7 +821,7 @@ template <int Count>
   if (lambdaFree(s)) {
     for (int q = 0; q < Count; ++q) m[q] = baseChoice(tex, s);
   } else {
-    quadLambdas<Count>(tex, s, c, bias, [&](int q, float l) { m[q] = mipAt(tex, s, l); });
+    quadLambdas<Count, false>(tex, s, c, bias, [&](int q, float l, int) { m[q] = mipAt(tex, s, l); });
   }
   const int uniformFrom = uniformLevels(tex, s);
   bool anyUniform = false;
@@ -845,6 +882,19 @@ void sampleQuadBatch2D(const Texture& tex, const SamplerState& s, const vec2* c,
   sampleQuadBatchAt<Count>(tex, s, c, bias, lanes, m, out);
 }
 
+// Quads a and b (c[0 .. 7], lanes' bits 0-7) blended between levels la and la + 1, lb and
+// lb + 1, in the pair kernel; false where it cannot take a coordinate.
+[[gnu::always_inline]] inline bool trilinearPairAt(const Texture& tex, const filter::QuadWrap& wrap, int la, int lb,
+                                                   const float weight[2], const vec2* c, unsigned lanes, vec4* out) {
+  const TextureLevel* l[4] = {&tex.levelInUse(la), &tex.levelInUse(la + 1), &tex.levelInUse(lb),
+                              &tex.levelInUse(lb + 1)};
+  const filter::LevelRgba8 levels[4] = {{l[0]->texels.data(), l[0]->width, l[0]->height},
+                                        {l[1]->texels.data(), l[1]->width, l[1]->height},
+                                        {l[2]->texels.data(), l[2]->width, l[2]->height},
+                                        {l[3]->texels.data(), l[3]->width, l[3]->height}};
+  return filter::trilinearQuadPair(levels, wrap, weight, c, lanes, out);
+}
+
 // sampleQuadBatch2D in the common case once its levels m are chosen (inlined: a call between
 // the level choice and the kernels made `plane` 3.5 % slower).
 template <int Count>
@@ -858,14 +908,13 @@ template <int Count>
   for (int q = 0; q + 1 < Count; q += 2) {
     if (!m[q].blended || !m[q + 1].blended) continue;
     if (m[q].level >= uniformFrom || m[q + 1].level >= uniformFrom) continue;  // sampleQuadLevels' one value
-    const TextureLevel* l[4] = {&tex.levelInUse(m[q].level), &tex.levelInUse(m[q].level + 1),
-                                &tex.levelInUse(m[q + 1].level), &tex.levelInUse(m[q + 1].level + 1)};
-    const filter::LevelRgba8 levels[4] = {{l[0]->texels.data(), l[0]->width, l[0]->height},
-                                          {l[1]->texels.data(), l[1]->width, l[1]->height},
-                                          {l[2]->texels.data(), l[2]->width, l[2]->height},
-                                          {l[3]->texels.data(), l[3]->width, l[3]->height}};
     const float weight[2] = {m[q].weight, m[q + 1].weight};
-    if (filter::trilinearQuadPair(levels, wrap, weight, c + 4 * q, (lanes >> (4 * q)) & 0xffu, out + 4 * q))
+    const unsigned pairLanes = (lanes >> (4 * q)) & 0xffu;
+    // The guessed levels where they hold (QuadLevels::guess), the same levels by a shorter chain.
+    const int guess[2] = {guessedLevel(m[q]), guessedLevel(m[q + 1])};
+    if (levelsGuessed(m[q], m[q + 1])
+            ? trilinearPairAt(tex, wrap, guess[0], guess[1], weight, c + 4 * q, pairLanes, out + 4 * q)
+            : trilinearPairAt(tex, wrap, m[q].level, m[q + 1].level, weight, c + 4 * q, pairLanes, out + 4 * q))
       done |= 3u << q;
   }
   if (done == 0) {
@@ -912,15 +961,12 @@ void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8]
   const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
   const int uniformFrom = uniformLevels(tex, s);
   const bool oneValue = m[0].level >= uniformFrom || m[1].level >= uniformFrom;  // sampleQuadLevels' for either
-  if (!oneValue && m[0].blended && m[1].blended) {
-    const TextureLevel* l[4] = {&tex.levelInUse(m[0].level), &tex.levelInUse(m[0].level + 1),
-                                &tex.levelInUse(m[1].level), &tex.levelInUse(m[1].level + 1)};
-    const filter::LevelRgba8 levels[4] = {{l[0]->texels.data(), l[0]->width, l[0]->height},
-                                          {l[1]->texels.data(), l[1]->width, l[1]->height},
-                                          {l[2]->texels.data(), l[2]->width, l[2]->height},
-                                          {l[3]->texels.data(), l[3]->width, l[3]->height}};
-    const float weight[2] = {m[0].weight, m[1].weight};
-    if (filter::trilinearQuadPair(levels, wrap, weight, c, lanes, out)) return;
+  const float weight[2] = {m[0].weight, m[1].weight};
+  const int guess[2] = {guessedLevel(m[0]), guessedLevel(m[1])};
+  if (!oneValue && levelsGuessed(m[0], m[1])) {  // QuadLevels::guess: the same levels by a shorter chain
+    if (trilinearPairAt(tex, wrap, guess[0], guess[1], weight, c, lanes, out)) return;
+  } else if (!oneValue && m[0].blended && m[1].blended) {
+    if (trilinearPairAt(tex, wrap, m[0].level, m[1].level, weight, c, lanes, out)) return;
   } else if (!oneValue && !m[0].blended && !m[1].blended) {  // a level each: magnified, or past the last
     const TextureLevel &l0 = tex.levelInUse(m[0].level), &l1 = tex.levelInUse(m[1].level);
     const filter::LevelRgba8 levels[2] = {{l0.texels.data(), l0.width, l0.height},
@@ -1326,6 +1372,20 @@ bool sampleQuadCubeLevel(const TextureCube& tex, const MipChoice& m, const CubeQ
 }
 
 #if defined(__x86_64__)
+// pairBlendedLevelsAvx2 where a guess failed: whether every lane of each quad has the floor of
+// lambda (wholes[k], lanes' bits) of the quad's first lane, and so the quad's level. Out of
+// line, so that the levels the guesses give are stored without waiting for this test.
+[[gnu::noinline]] bool sameWholes(const TextureCube& tex, const int wholes[8], unsigned lanes, int level[2]) {
+  for (int q = 0; q < 2; ++q) {
+    const unsigned quad = (lanes >> (4 * q)) & 0xfu;
+    const int first = wholes[4 * q + std::countr_zero(quad)];
+    for (unsigned running = quad; running; running &= running - 1)
+      if (wholes[4 * q + std::countr_zero(running)] != first) return false;
+    level[q] = tex.baseLevel() + first;
+  }
+  return true;
+}
+
 // sameBlendedLevels of a pair's two quads at once (f[q], bits 4q .. 4q + 3 of `lanes`), quad q
 // in the 128-bit half q of each register: true where it is true for both, with the same
 // level[q] and weight[4q .. 4q + 3], by the same operations (cubeLambdas' too) on eight lanes.
@@ -1354,15 +1414,21 @@ __attribute__((target("avx2"))) bool pairBlendedLevelsAvx2(const TextureCube& te
                                                      _mm256_cmp_ps(lambda, _mm256_set1_ps(top), _CMP_LT_OQ)),
                                        _mm256_cmp_ps(frac, _mm256_setzero_ps(), _CMP_NEQ_UQ));
   if ((unsigned(_mm256_movemask_ps(between)) & lanes) != lanes) return false;
-  alignas(32) int wholes[8];
-  _mm256_store_si256(reinterpret_cast<__m256i*>(wholes), whole);
-  const int first0 = wholes[std::countr_zero(quad0)], first1 = wholes[4 + std::countr_zero(quad1)];
-  const __m256i same = _mm256_cmpeq_epi32(whole, _mm256_setr_epi32(first0, first0, first0, first0, first1, first1,
-                                                                    first1, first1));
-  if ((unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(same))) & lanes) != lanes) return false;
-  level[0] = tex.baseLevel() + first0;
-  level[1] = tex.baseLevel() + first1;
   _mm256_storeu_ps(weight, frac);
+  // Each quad's level guessed from its first lane's exponent alone, as QuadLevels::guess
+  // (floor((E - 127) / 2) for the biased exponent E): mostly floor(lambda), and ready long
+  // before lambda is, so the caller can load the levels' texels while lambda is checked.
+  const int guess0 = (int(std::bit_cast<uint32_t>(f[0].rho2[std::countr_zero(quad0)]) >> 23) - 127) >> 1;
+  const int guess1 = (int(std::bit_cast<uint32_t>(f[1].rho2[std::countr_zero(quad1)]) >> 23) - 127) >> 1;
+  const __m256i guessed = _mm256_cmpeq_epi32(whole, _mm256_setr_epi32(guess0, guess0, guess0, guess0, guess1, guess1,
+                                                                       guess1, guess1));
+  if ((unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(guessed))) & lanes) != lanes) {
+    alignas(32) int wholes[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(wholes), whole);
+    return sameWholes(tex, wholes, lanes, level);
+  }
+  level[0] = tex.baseLevel() + guess0;
+  level[1] = tex.baseLevel() + guess1;
   return true;
 }
 #endif
@@ -1647,7 +1713,7 @@ template <int Count>
 void quadsRedCommon(const Texture& tex, const SamplerState& s, const vec2* c, float bias, unsigned lanes,
                     float* red) {
   QuadLevels m[Count];
-  quadLevelsBatch<Count>(tex, s, c, bias, m);
+  quadLevelsBatch<Count, false>(tex, s, c, bias, m);  // mostly one level: no guesses (bump was 1.3 % slower)
   bool oneLevel = true;
   for (int q = 0; q < Count; ++q) oneLevel = oneLevel && !m[q].blended && m[q].level == m[0].level;
   if (oneLevel) {

@@ -355,7 +355,7 @@ void checkCubePair(const TextureCube& cube, const SamplerState& s, const vec3 r[
       if ((!sameBits(pair[l], want) || !sameBits(quad[l], reference[l]) || !sameBits(quadLanes[l], want) ||
            !sameBits(pairLanes[l], want)) &&
           ++failures <= 8)
-        ADD_FAILURE() << "cube " << cube.size(0) << ", seamless " << s.cubeMapSeamless << ", " << simd::name(level)
+        ADD_FAILURE() << "cube " << cube.size(0) << ", base level " << cube.baseLevel() << ", seamless " << s.cubeMapSeamless << ", " << simd::name(level)
                       << ", lanes 0x" << std::hex << lanes << std::dec << ", bias " << bias << ", lane " << l
                       << ": want " << want.x << " " << want.y << " " << want.z << " " << want.w << ", got "
                       << pair[l].x << " " << pair[l].y << " " << pair[l].z << " " << pair[l].w << "; r = ("
@@ -366,6 +366,9 @@ void checkCubePair(const TextureCube& cube, const SamplerState& s, const vec3 r[
 
 TEST(QuadPairs, CubeMapPairsAreTwoQuadsOnEverySimdLevel) {
   const TextureCube cube = noiseCube(64, 7), srgb = noiseCube(16, 8, InternalFormat::SRGB8_ALPHA8);
+  TextureCube base1 = noiseCube(64, 9);  // levels 1..5 only: the levels counted from a base level
+  base1.setBaseLevel(1);
+  base1.setMaxLevel(5);
   PairMaker make{std::mt19937(300)};
   int failures = 0;
   for (int n = 0; n < 6000; ++n) {
@@ -395,7 +398,7 @@ TEST(QuadPairs, CubeMapPairsAreTwoQuadsOnEverySimdLevel) {
     for (int l = 0; l < 8; ++l)  // NaN in some lanes that do not run
       if (!(lanes >> l & 1u) && make.integer(0, 5) == 0) r[l] = vec3(NAN);
     const float bias = make.pick({0.0f, 0.0f, 0.5f, -1.0f, 2.0f});
-    checkCubePair(n % 10 == 9 ? srgb : cube, s, r, lanes, bias, failures);
+    checkCubePair(n % 10 == 9 ? srgb : n % 10 >= 7 ? base1 : cube, s, r, lanes, bias, failures);
   }
   EXPECT_EQ(failures, 0);
 }
