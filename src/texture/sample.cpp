@@ -244,8 +244,11 @@ struct MipChoice {
     case MinFilter::NearestMipmapNearest:
     case MinFilter::LinearMipmapNearest: {
       // eq. 8.12: d = base for lambda <= 1/2, else base + ceil(lambda + 1/2) - 1, at most q.
-      const float d = lambda <= 0.5f ? 0.0f : std::ceil(lambda + 0.5f) - 1.0f;
-      return {int(std::min(float(base) + d, float(last))), -1, 0.0f, linear};
+      if (lambda <= 0.5f) return {base, -1, 0.0f, linear};
+      const float x = lambda + 0.5f;
+      if (!(x < float(last - base + 1))) return {last, -1, 0.0f, linear};  // ceil(x) - 1 >= q - base
+      const int whole = int(x);  // 1 <= x < q - base + 1: truncation is floor, without a libm call
+      return {base + (float(whole) == x ? whole - 1 : whole), -1, 0.0f, linear};  // ceil(x) - 1
     }
     default: {
       // eq. 8.13: blend levels floor(lambda) and floor(lambda) + 1 by frac(lambda).
