@@ -15,6 +15,7 @@
 #include "texel/math.hpp"
 #include "texel/pipeline/simd.hpp"
 #include "texel/texture/sampler.hpp"
+#include "texel/texture/texture.hpp"
 
 namespace texel::filter {
 
@@ -150,26 +151,28 @@ inline bool trilinearQuad(LevelRgba8 lower, LevelRgba8 upper, const QuadWrap& wr
 }
 
 // GL_LINEAR_MIPMAP_LINEAR for two quads at once (a 4x2 stamp), each on its own two levels:
-// quad q (lanes c[4q .. 4q + 3], bits 4q .. 4q + 3 of `lanes`) on levels[2q] (lower) and
-// levels[2q + 1] (upper), blended with weight[q]. out[4q + k] is exactly what
-// trilinearQuad(levels[2q], levels[2q + 1], wrap, weight[q], c + 4q, ...) gives lane k, all
+// quad q (lanes c[4q .. 4q + 3], bits 4q .. 4q + 3 of `lanes`) on the texture's consecutive
+// levels quadQ[0] (lower) and quadQ[1] (upper), blended with weight[q]. The levels are read
+// where the texture keeps them (&tex.levelInUse(level)) rather than copied into LevelRgba8s
+// first: on `plane` the copies' stores and reloads cost 4 %. out[4q + k] is exactly what
+// trilinearQuad(lower, upper, wrap, weight[q], c + 4q, ...) gives lane k, all
 // sixteen footprints in 512-bit registers (filter_rgba8_pair.cpp). In every wrap mode but
 // GL_CLAMP_TO_BORDER (GL_REPEAT on levels whose sides are powers of two, the common case, in a
 // kernel of its own), and only with AVX-512; returns false (nothing written) otherwise, or
 // where trilinearQuad would return false for either quad.
-bool trilinearQuadPairAvx512(const LevelRgba8 levels[4], const float weight[2], const vec2 c[8], unsigned lanes,
-                             vec4 out[8]);
-bool trilinearQuadPairWrapAvx512(const LevelRgba8 levels[4], Wrap s, Wrap t, const float weight[2], const vec2 c[8],
-                                 unsigned lanes, vec4 out[8]);
+bool trilinearQuadPairAvx512(const TextureLevel* quad0, const TextureLevel* quad1, const float weight[2],
+                             const vec2 c[8], unsigned lanes, vec4 out[8]);
+bool trilinearQuadPairWrapAvx512(const TextureLevel* quad0, const TextureLevel* quad1, Wrap s, Wrap t,
+                                 const float weight[2], const vec2 c[8], unsigned lanes, vec4 out[8]);
 
-[[gnu::always_inline]] inline bool trilinearQuadPair(const LevelRgba8 levels[4], const QuadWrap& wrap,
-                                                    const float weight[2], const vec2 c[8], unsigned lanes,
-                                                    vec4 out[8]) {
+[[gnu::always_inline]] inline bool trilinearQuadPair(const TextureLevel* quad0, const TextureLevel* quad1,
+                                                    const QuadWrap& wrap, const float weight[2], const vec2 c[8],
+                                                    unsigned lanes, vec4 out[8]) {
 #if defined(__x86_64__)
   if (simd::active() == simd::Level::AVX512) {
-    if (wrap.repeatPow2) return trilinearQuadPairAvx512(levels, weight, c, lanes, out);
+    if (wrap.repeatPow2) return trilinearQuadPairAvx512(quad0, quad1, weight, c, lanes, out);
     if (wrap.s != Wrap::ClampToBorder && wrap.t != Wrap::ClampToBorder)
-      return trilinearQuadPairWrapAvx512(levels, wrap.s, wrap.t, weight, c, lanes, out);
+      return trilinearQuadPairWrapAvx512(quad0, quad1, wrap.s, wrap.t, weight, c, lanes, out);
   }
 #endif
   return false;
@@ -299,17 +302,18 @@ struct CubeQuadLanes {
 };
 
 // trilinearQuadCube for two quads at once: quad q (quads[q]; bits 4q .. 4q + 3 of `lanes`)
-// on levels[2q] (lower) and levels[2q + 1] (upper). out[4q + k] is exactly what
+// on the cube map's consecutive levels quadQ[0] (lower) and quadQ[1] (upper), read where the
+// texture keeps them, as trilinearQuadPair's. out[4q + k] is exactly what
 // trilinearQuadCube gives that lane, all sixteen footprints in 512-bit registers
 // (filter_rgba8_pair.cpp). Only with AVX-512; returns false (nothing written) otherwise, or
 // where trilinearQuadCube would for either quad.
-bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], const CubeQuadLanes quads[2], unsigned lanes,
-                                 vec4 out[8]);
+bool trilinearQuadPairCubeAvx512(const TextureLevel* quad0, const TextureLevel* quad1, const CubeQuadLanes quads[2],
+                                 unsigned lanes, vec4 out[8]);
 
-inline bool trilinearQuadPairCube(const CubeLevelRgba8 levels[4], const CubeQuadLanes quads[2], unsigned lanes,
-                                  vec4 out[8]) {
+inline bool trilinearQuadPairCube(const TextureLevel* quad0, const TextureLevel* quad1, const CubeQuadLanes quads[2],
+                                  unsigned lanes, vec4 out[8]) {
 #if defined(__x86_64__)
-  if (simd::active() == simd::Level::AVX512) return trilinearQuadPairCubeAvx512(levels, quads, lanes, out);
+  if (simd::active() == simd::Level::AVX512) return trilinearQuadPairCubeAvx512(quad0, quad1, quads, lanes, out);
 #endif
   return false;
 }

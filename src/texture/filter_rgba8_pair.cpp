@@ -1,7 +1,7 @@
 // Several quads at once on AVX-512, sixteen lanes to a 512-bit register (see filter_rgba8.hpp):
 // GL_LINEAR_MIPMAP_LINEAR for two quads — a 4x2 stamp — (trilinearQuadPair,
 // trilinearQuadPairCube), lane 4 m + k lane k of the quad on level m of `levels` (quad 0's
-// lower and upper level, then quad 1's); GL_LINEAR for up to four quads on one level
+// lower and upper level, then quad 1's, made from the texture's own TextureLevels); GL_LINEAR for up to four quads on one level
 // (bilinearQuadBatch) and GL_NEAREST for up to four, each on a level of its own
 // (nearestQuadBatch), lane 4 m + k lane k of quad m. The coordinate arithmetic, the wrap or
 // the face's texel offset and the Q15 filter run once for all, each lane exactly as the
@@ -505,13 +505,27 @@ template <bool RepeatPow2>
 
 }  // namespace
 
-TEXEL_AVX512 bool trilinearQuadPairAvx512(const LevelRgba8 levels[4], const float weight[2], const vec2 c[8],
-                                          unsigned lanes, vec4 out[8]) {
-  return trilinearPair<true>(levels, Wrap::Repeat, Wrap::Repeat, weight, c, lanes, out);
+namespace {
+// The pair kernels' four levels: quad 0's lower and upper, then quad 1's.
+struct PairLevels {
+  LevelRgba8 levels[4];
+  PairLevels(const TextureLevel* quad0, const TextureLevel* quad1)
+      : levels{{quad0[0].texels.data(), quad0[0].width, quad0[0].height},
+               {quad0[1].texels.data(), quad0[1].width, quad0[1].height},
+               {quad1[0].texels.data(), quad1[0].width, quad1[0].height},
+               {quad1[1].texels.data(), quad1[1].width, quad1[1].height}} {}
+};
+}  // namespace
+
+TEXEL_AVX512 bool trilinearQuadPairAvx512(const TextureLevel* quad0, const TextureLevel* quad1, const float weight[2],
+                                          const vec2 c[8], unsigned lanes, vec4 out[8]) {
+  const PairLevels pair(quad0, quad1);
+  return trilinearPair<true>(pair.levels, Wrap::Repeat, Wrap::Repeat, weight, c, lanes, out);
 }
-TEXEL_AVX512 bool trilinearQuadPairWrapAvx512(const LevelRgba8 levels[4], Wrap s, Wrap t, const float weight[2],
-                                              const vec2 c[8], unsigned lanes, vec4 out[8]) {
-  return trilinearPair<false>(levels, s, t, weight, c, lanes, out);
+TEXEL_AVX512 bool trilinearQuadPairWrapAvx512(const TextureLevel* quad0, const TextureLevel* quad1, Wrap s, Wrap t,
+                                              const float weight[2], const vec2 c[8], unsigned lanes, vec4 out[8]) {
+  const PairLevels pair(quad0, quad1);
+  return trilinearPair<false>(pair.levels, s, t, weight, c, lanes, out);
 }
 
 TEXEL_AVX512 bool bilinearQuadBatchAvx512(LevelRgba8 level, const vec2* c, int count, unsigned lanes, vec4* out) {
@@ -537,8 +551,12 @@ TEXEL_AVX512 bool nearestQuadBatchWrapAvx512(const LevelRgba8* levels, Wrap s, W
   return nearestBatch<false>(levels, s, t, c, count, lanes, out);
 }
 
-TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], const CubeQuadLanes quads[2],
-                                              unsigned lanes, vec4 out[8]) {
+TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const TextureLevel* quad0, const TextureLevel* quad1,
+                                              const CubeQuadLanes quads[2], unsigned lanes, vec4 out[8]) {
+  const CubeLevelRgba8 levels[4] = {{quad0[0].texels.data(), quad0[0].width},
+                                    {quad0[1].texels.data(), quad0[1].width},
+                                    {quad1[0].texels.data(), quad1[0].width},
+                                    {quad1[1].texels.data(), quad1[1].width}};
   // Each lane's face coordinate: lanes 4 m + k take quad (m / 2)'s lane k.
   const __m512 s16 = perLevelPair(quads[0].s, quads[1].s), t16 = perLevelPair(quads[0].t, quads[1].t);
   const __m512i n = perLevel(levels[0].size, levels[1].size, levels[2].size, levels[3].size);
@@ -583,8 +601,11 @@ TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8 levels[4], co
 
 #else
 
-bool trilinearQuadPairAvx512(const LevelRgba8*, const float*, const vec2*, unsigned, vec4*) { return false; }
-bool trilinearQuadPairWrapAvx512(const LevelRgba8*, Wrap, Wrap, const float*, const vec2*, unsigned, vec4*) {
+bool trilinearQuadPairAvx512(const TextureLevel*, const TextureLevel*, const float*, const vec2*, unsigned, vec4*) {
+  return false;
+}
+bool trilinearQuadPairWrapAvx512(const TextureLevel*, const TextureLevel*, Wrap, Wrap, const float*, const vec2*,
+                                 unsigned, vec4*) {
   return false;
 }
 bool bilinearQuadBatchAvx512(LevelRgba8, const vec2*, int, unsigned, vec4*) { return false; }
@@ -593,7 +614,7 @@ bool bilinearQuadBatchRedAvx512(LevelRgba8, const vec2*, int, unsigned, float*) 
 bool bilinearQuadBatchRedWrapAvx512(LevelRgba8, Wrap, Wrap, const vec2*, int, unsigned, float*) { return false; }
 bool nearestQuadBatchAvx512(const LevelRgba8*, const vec2*, int, unsigned, vec4*) { return false; }
 bool nearestQuadBatchWrapAvx512(const LevelRgba8*, Wrap, Wrap, const vec2*, int, unsigned, vec4*) { return false; }
-bool trilinearQuadPairCubeAvx512(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) {
+bool trilinearQuadPairCubeAvx512(const TextureLevel*, const TextureLevel*, const CubeQuadLanes*, unsigned, vec4*) {
   return false;
 }
 

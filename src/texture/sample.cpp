@@ -889,13 +889,7 @@ void sampleQuadBatch2D(const Texture& tex, const SamplerState& s, const vec2* c,
 // lb + 1, in the pair kernel; false where it cannot take a coordinate.
 [[gnu::always_inline]] inline bool trilinearPairAt(const Texture& tex, const filter::QuadWrap& wrap, int la, int lb,
                                                    const float weight[2], const vec2* c, unsigned lanes, vec4* out) {
-  const TextureLevel* l[4] = {&tex.levelInUse(la), &tex.levelInUse(la + 1), &tex.levelInUse(lb),
-                              &tex.levelInUse(lb + 1)};
-  const filter::LevelRgba8 levels[4] = {{l[0]->texels.data(), l[0]->width, l[0]->height},
-                                        {l[1]->texels.data(), l[1]->width, l[1]->height},
-                                        {l[2]->texels.data(), l[2]->width, l[2]->height},
-                                        {l[3]->texels.data(), l[3]->width, l[3]->height}};
-  return filter::trilinearQuadPair(levels, wrap, weight, c, lanes, out);
+  return filter::trilinearQuadPair(&tex.levelInUse(la), &tex.levelInUse(lb), wrap, weight, c, lanes, out);
 }
 
 // sampleQuadBatch2D in the common case once its levels m are chosen (inlined: a call between
@@ -1607,15 +1601,9 @@ void sampleQuadPairCube(const TextureCube& tex, const SamplerState& s, const Vec
   int level[2];
   float weight[8];
   if (s.minFilter == MinFilter::LinearMipmapLinear && pairBlendedLevels(tex, s, faces, bias, lanes, level, weight)) {
-    const TextureLevel* l[4] = {&tex.levelInUse(level[0]), &tex.levelInUse(level[0] + 1), &tex.levelInUse(level[1]),
-                                &tex.levelInUse(level[1] + 1)};
-    const filter::CubeLevelRgba8 levels[4] = {{l[0]->texels.data(), l[0]->width},
-                                              {l[1]->texels.data(), l[1]->width},
-                                              {l[2]->texels.data(), l[2]->width},
-                                              {l[3]->texels.data(), l[3]->width}};
     const filter::CubeQuadLanes quads[2] = {{faces[0].face, faces[0].s, faces[0].t, weight},
                                             {faces[1].face, faces[1].s, faces[1].t, weight + 4}};
-    if (filter::trilinearQuadPairCube(levels, quads, lanes, out)) return;
+    if (filter::trilinearQuadPairCube(&tex.levelInUse(level[0]), &tex.levelInUse(level[1]), quads, lanes, out)) return;
     for (int q = 0; q < 2; ++q)
       if (quadLanes[q]) sampleQuadCubeFaces(tex, s, faces[q], bias, quadLanes[q], out + 4 * q);
     return;
