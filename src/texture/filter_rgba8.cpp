@@ -611,10 +611,11 @@ bool trilinearQuadAvx512(LevelRgba8 lower, LevelRgba8 upper, const QuadWrap& wra
   y = _mm_shuffle_ps(c01, c23, _MM_SHUFFLE(3, 1, 3, 1));
 }
 
-// The body of bilinearQuadPair for both AVX targets: lanes 0-3 quad 0's on levels[0], 4-7
-// quad 1's on levels[1], each with its own coordinates.
+// The body of bilinearQuadPair for both AVX targets: lanes 0-3 quad 0's on level quad0, 4-7
+// quad 1's on quad1, each with its own coordinates.
 #define TEXEL_BILINEAR_QUAD_PAIR                                                                              \
-  const LevelRgba8 lower = levels[0], upper = levels[1];                                                      \
+  const LevelRgba8 lower{quad0->texels.data(), quad0->width, quad0->height},                                  \
+      upper{quad1->texels.data(), quad1->width, quad1->height};                                               \
   __m128 cx0, cy0, cx1, cy1;                                                                                  \
   quadCoordinates(c, cx0, cy0);                                                                               \
   quadCoordinates(c + 4, cx1, cy1);                                                                           \
@@ -625,27 +626,29 @@ bool trilinearQuadAvx512(LevelRgba8 lower, LevelRgba8 upper, const QuadWrap& wra
   TEXEL_FILTER_AND_STORE_PAIR
 
 template <bool RepeatPow2>
-__attribute__((target("avx2"))) bool bilinearQuadPairAvx2W(const LevelRgba8 levels[2], const vec2 c[8],
-                                                            unsigned pairLanes, vec4 pairOut[8], const QuadWrap& wrap) {
+__attribute__((target("avx2"))) bool bilinearQuadPairAvx2W(const TextureLevel* quad0, const TextureLevel* quad1,
+                                                            const vec2 c[8], unsigned pairLanes, vec4 pairOut[8],
+                                                            const QuadWrap& wrap) {
   TEXEL_BILINEAR_QUAD_PAIR
 }
 
 template <bool RepeatPow2>
-__attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadPairAvx512W(const LevelRgba8 levels[2],
+__attribute__((target("avx512f,avx512bw,avx512vl"))) bool bilinearQuadPairAvx512W(const TextureLevel* quad0,
+                                                                                   const TextureLevel* quad1,
                                                                                    const vec2 c[8], unsigned pairLanes,
                                                                                    vec4 pairOut[8],
                                                                                    const QuadWrap& wrap) {
   TEXEL_BILINEAR_QUAD_PAIR
 }
 
-bool bilinearQuadPairAvx2(const LevelRgba8 levels[2], const QuadWrap& wrap, const vec2 c[8], unsigned lanes,
-                          vec4 out[8]) {
-  TEXEL_KERNEL_FOR(bilinearQuadPairAvx2W, wrap, levels, c, lanes, out)
+bool bilinearQuadPairAvx2(const TextureLevel* quad0, const TextureLevel* quad1, const QuadWrap& wrap, const vec2 c[8],
+                          unsigned lanes, vec4 out[8]) {
+  TEXEL_KERNEL_FOR(bilinearQuadPairAvx2W, wrap, quad0, quad1, c, lanes, out)
 }
 
-bool bilinearQuadPairAvx512(const LevelRgba8 levels[2], const QuadWrap& wrap, const vec2 c[8], unsigned lanes,
-                            vec4 out[8]) {
-  TEXEL_KERNEL_FOR(bilinearQuadPairAvx512W, wrap, levels, c, lanes, out)
+bool bilinearQuadPairAvx512(const TextureLevel* quad0, const TextureLevel* quad1, const QuadWrap& wrap,
+                            const vec2 c[8], unsigned lanes, vec4 out[8]) {
+  TEXEL_KERNEL_FOR(bilinearQuadPairAvx512W, wrap, quad0, quad1, c, lanes, out)
 }
 
 #undef TEXEL_BILINEAR_QUAD_PAIR
@@ -848,8 +851,12 @@ bool trilinearQuadCubeAvx512(CubeLevelRgba8, CubeLevelRgba8, const int*, const f
 bool bilinearQuadPairCubeAvx2(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) { return false; }
 bool nearestQuadPairCubeAvx2(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) { return false; }
 bool nearestQuadPairCubeAvx512(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) { return false; }
-bool bilinearQuadPairAvx2(const LevelRgba8*, const QuadWrap&, const vec2*, unsigned, vec4*) { return false; }
-bool bilinearQuadPairAvx512(const LevelRgba8*, const QuadWrap&, const vec2*, unsigned, vec4*) { return false; }
+bool bilinearQuadPairAvx2(const TextureLevel*, const TextureLevel*, const QuadWrap&, const vec2*, unsigned, vec4*) {
+  return false;
+}
+bool bilinearQuadPairAvx512(const TextureLevel*, const TextureLevel*, const QuadWrap&, const vec2*, unsigned, vec4*) {
+  return false;
+}
 bool bilinearQuadPairCubeAvx512(const CubeLevelRgba8*, const CubeQuadLanes*, unsigned, vec4*) { return false; }
 
 void bilinearQuadRgba8Avx2(const uint32_t texels[16], const float a[4], const float b[4], unsigned lanes,

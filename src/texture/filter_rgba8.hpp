@@ -179,23 +179,25 @@ bool trilinearQuadPairWrapAvx512(const TextureLevel* quad0, const TextureLevel* 
 }
 
 // GL_LINEAR for two quads at once, each on its own level: quad q (lanes c[4q .. 4q + 3], bits
-// 4q .. 4q + 3 of `lanes`) on levels[q]. out[4q + k] is exactly what bilinearQuad(levels[q],
+// 4q .. 4q + 3 of `lanes`) on the texture's level quadQ, read where the texture keeps it (as
+// trilinearQuadPair's). out[4q + k] is exactly what bilinearQuad(quadQ's texels and size,
 // any channel count, wrap, c + 4q, ...) gives lane k, the eight footprints in 256-bit
 // registers (trilinearQuad's front half, without its blend): two magnified quads of a pair,
 // or two on a texture without mipmaps. In every wrap mode; returns false (nothing written)
 // without AVX2, or where a running lane's coordinate is outside bilinearQuad's range (the
 // remainder's, 2^22, for both quads where either level takes one).
-bool bilinearQuadPairAvx2(const LevelRgba8 levels[2], const QuadWrap& wrap, const vec2 c[8], unsigned lanes,
-                          vec4 out[8]);
-bool bilinearQuadPairAvx512(const LevelRgba8 levels[2], const QuadWrap& wrap, const vec2 c[8], unsigned lanes,
-                            vec4 out[8]);
+bool bilinearQuadPairAvx2(const TextureLevel* quad0, const TextureLevel* quad1, const QuadWrap& wrap, const vec2 c[8],
+                          unsigned lanes, vec4 out[8]);
+bool bilinearQuadPairAvx512(const TextureLevel* quad0, const TextureLevel* quad1, const QuadWrap& wrap,
+                            const vec2 c[8], unsigned lanes, vec4 out[8]);
 
-[[gnu::always_inline]] inline bool bilinearQuadPair(const LevelRgba8 levels[2], const QuadWrap& wrap,
-                                                   const vec2 c[8], unsigned lanes, vec4 out[8]) {
+[[gnu::always_inline]] inline bool bilinearQuadPair(const TextureLevel* quad0, const TextureLevel* quad1,
+                                                   const QuadWrap& wrap, const vec2 c[8], unsigned lanes,
+                                                   vec4 out[8]) {
 #if defined(__x86_64__)
   switch (simd::active()) {
-    case simd::Level::AVX512: return bilinearQuadPairAvx512(levels, wrap, c, lanes, out);
-    case simd::Level::AVX2: return bilinearQuadPairAvx2(levels, wrap, c, lanes, out);
+    case simd::Level::AVX512: return bilinearQuadPairAvx512(quad0, quad1, wrap, c, lanes, out);
+    case simd::Level::AVX2: return bilinearQuadPairAvx2(quad0, quad1, wrap, c, lanes, out);
     case simd::Level::Scalar: break;
   }
 #endif

@@ -847,7 +847,9 @@ template <int Count>
   if (single && m[0].linear && Count > 2 && sameLevel &&
       filter::bilinearQuadBatch(levels[0], wrap, c, Count, lanes, out))
     return;
-  if (single && m[0].linear && Count == 2 && filter::bilinearQuadPair(levels, wrap, c, lanes, out)) return;
+  if (single && m[0].linear && Count == 2 &&
+      filter::bilinearQuadPair(&tex.levelInUse(m[0].level), &tex.levelInUse(m[1].level), wrap, c, lanes, out))
+    return;
   for (int q = 0; q < Count; ++q) {
     // two quads that both blend two levels with GL_NEAREST in one batch
     auto nearestBlended = [&](int r) { return r < Count && m[r].next >= 0 && !m[r].linear; };
@@ -965,10 +967,8 @@ void sampleQuadPair2D(const Texture& tex, const SamplerState& s, const vec2 c[8]
   } else if (!oneValue && m[0].blended && m[1].blended) {
     if (trilinearPairAt(tex, wrap, m[0].level, m[1].level, weight, c, lanes, out)) return;
   } else if (!oneValue && !m[0].blended && !m[1].blended) {  // a level each: magnified, or past the last
-    const TextureLevel &l0 = tex.levelInUse(m[0].level), &l1 = tex.levelInUse(m[1].level);
-    const filter::LevelRgba8 levels[2] = {{l0.texels.data(), l0.width, l0.height},
-                                          {l1.texels.data(), l1.width, l1.height}};
-    if (filter::bilinearQuadPair(levels, wrap, c, lanes, out)) return;
+    if (filter::bilinearQuadPair(&tex.levelInUse(m[0].level), &tex.levelInUse(m[1].level), wrap, c, lanes, out))
+      return;
   }
   for (int q = 0; q < 2; ++q) {
     const unsigned quadLanes = (lanes >> (4 * q)) & 0xfu;
