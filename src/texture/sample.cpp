@@ -642,6 +642,19 @@ struct QuadLevels {
 }
 #endif
 
+#if defined(__SSE2__)
+// quadLambda's rho^2 = std::max(dot(dx, dx), dot(dy, dy)) of Count quads (2 to 4), quad q's in
+// lane q (dy > dx ? dy : dx), the derivatives scaled by the base level's size.
+template <int Count>
+[[gnu::always_inline]] inline __m128 quadRho2s(const Texture& tex, const vec2* c) {
+  const TextureLevel& b = tex.levelInUse(tex.baseLevel());
+  const __m128 width = _mm_set1_ps(float(b.width)), height = _mm_set1_ps(float(b.height));
+  const __m128 l01 = quadLengths2(c, 0, 1, width, height);
+  const __m128 l23 = Count == 2 ? l01 : quadLengths2(c, 2, Count == 4 ? 3 : 2, width, height);
+  return _mm_max_ps(_mm_shuffle_ps(l01, l23, _MM_SHUFFLE(3, 1, 3, 1)), _mm_shuffle_ps(l01, l23, _MM_SHUFFLE(2, 0, 2, 0)));
+}
+#endif
+
 // quadLambda of Count quads (2 to 4; quad q's coordinates c[4q .. 4q + 3]), computed side by
 // side on SSE lanes, operation for operation as quadLambda computes each (the same bits): the
 // derivatives' x in one register and y in another, two quads to a register, rho^2 as std::max
@@ -656,13 +669,7 @@ template <int Count, bool Guess, class Sink>
   static_assert(Count >= 2 && Count <= 4);
 #if defined(__SSE2__)
   if (s.lodLog2 != LodLog2::Exact) {
-    const TextureLevel& b = tex.levelInUse(tex.baseLevel());
-    const __m128 width = _mm_set1_ps(float(b.width)), height = _mm_set1_ps(float(b.height));
-    const __m128 l01 = quadLengths2(c, 0, 1, width, height);
-    const __m128 l23 = Count == 2 ? l01 : quadLengths2(c, 2, Count == 4 ? 3 : 2, width, height);
-    // Lane q: std::max(dot(dx, dx), dot(dy, dy)) of quad q (dy > dx ? dy : dx).
-    const __m128 rho2 = _mm_max_ps(_mm_shuffle_ps(l01, l23, _MM_SHUFFLE(3, 1, 3, 1)),
-                                   _mm_shuffle_ps(l01, l23, _MM_SHUFFLE(2, 0, 2, 0)));
+    const __m128 rho2 = quadRho2s<Count>(tex, c);
     const __m128i bits = _mm_castps_si128(rho2);
     const __m128i normal = _mm_and_si128(_mm_cmpgt_epi32(bits, _mm_set1_epi32(0x007fffff)),
                                          _mm_cmplt_epi32(bits, _mm_set1_epi32(0x7f800000)));
@@ -1703,13 +1710,25 @@ void redOf(const vec4* out, unsigned lanes, float* red) {
 template <int Count>
 void quadsRedCommon(const Texture& tex, const SamplerState& s, const vec2* c, float bias, unsigned lanes,
                     float* red) {
+  const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
+#if defined(__SSE2__)
+  // Every quad magnified, without lambda: with no bias and minLod <= 0, lambda <= 0 exactly
+  // where rho^2 <= 1 (fastlog2 and log2 are 0 at 1 and below it below), and levelsAt gives
+  // the base level alone (NaN fails the test and takes the general path).
+  if (s.lodBias == 0.0f && bias == 0.0f && s.minLod <= 0.0f && s.lodLog2 != LodLog2::Exact) {
+    constexpr int kAll = (1 << Count) - 1;
+    if ((_mm_movemask_ps(_mm_cmple_ps(quadRho2s<Count>(tex, c), _mm_set1_ps(1.0f))) & kAll) == kAll) {
+      const TextureLevel& l = tex.levelInUse(tex.baseLevel());
+      if (filter::bilinearQuadBatchRed({l.texels.data(), l.width, l.height}, wrap, c, Count, lanes, red)) return;
+    }
+  }
+#endif
   QuadLevels m[Count];
   quadLevelsBatch<Count, false>(tex, s, c, bias, m);  // mostly one level: no guesses (bump was 1.3 % slower)
   bool oneLevel = true;
   for (int q = 0; q < Count; ++q) oneLevel = oneLevel && !m[q].blended && m[q].level == m[0].level;
   if (oneLevel) {
     const TextureLevel& l = tex.levelInUse(m[0].level);
-    const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
     if (filter::bilinearQuadBatchRed({l.texels.data(), l.width, l.height}, wrap, c, Count, lanes, red)) return;
   }
   vec4 out[4 * Count];
