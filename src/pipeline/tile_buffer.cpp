@@ -4,7 +4,11 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
-#if defined(__SSE2__)
+
+#include "texel/pipeline/simd.hpp"
+#if defined(__x86_64__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -38,6 +42,29 @@ void fenceStreamingStores() {
 #endif
 }
 
+#if defined(__x86_64__)
+// fillRows with 64-byte stores (the baseline target's std::fill_n stores 16 bytes at a time).
+__attribute__((target("avx512f"))) void fillRowsAvx512(void* dst, uint32_t value, int rows, size_t n) {
+  const __m512i v = _mm512_set1_epi32(int(value));
+  for (int y = 0; y < rows; ++y) {
+    auto* row = static_cast<uint32_t*>(dst) + size_t(y) * kTileSize;
+    size_t i = 0;
+    for (; i + 16 <= n; i += 16) _mm512_storeu_si512(row + i, v);
+    if (i < n) _mm512_mask_storeu_epi32(row + i, __mmask16((1u << (n - i)) - 1u), v);
+  }
+}
+#endif
+
+// `rows` rows of the tile buffer's plane at dst (4-byte pixels, kTileSize apart), their first
+// n pixels set to `value`.
+void fillRows(void* dst, uint32_t value, int rows, size_t n) {
+#if defined(__x86_64__)
+  if (simd::active() == simd::Level::AVX512) return fillRowsAvx512(dst, value, rows, n);
+#endif
+  for (int y = 0; y < rows; ++y)
+    std::fill_n(static_cast<uint32_t*>(dst) + size_t(y) * kTileSize, n, value);
+}
+
 }  // namespace
 
 TileBuffer& TileBuffer::ofThisThread() {
@@ -47,17 +74,11 @@ TileBuffer& TileBuffer::ofThisThread() {
 
 void TileBuffer::load(Framebuffer& fb, const Framebuffer::DeferredClear& clear, int x0, int y0, int x1, int y1) {
   const size_t n = size_t(x1 - x0);
+  if (clear.color) fillRows(color, *clear.color, y1 - y0, n);
+  if (clear.depth) fillRows(depth, std::bit_cast<uint32_t>(*clear.depth), y1 - y0, n);
   for (int y = y0; y < y1; ++y) {
-    uint32_t* c = color + size_t(y - y0) * kTileSize;
-    float* d = depth + size_t(y - y0) * kTileSize;
-    if (clear.color)
-      std::fill_n(c, n, *clear.color);
-    else
-      std::memcpy(c, fb.storedColorRow(y) + x0, n * sizeof(uint32_t));
-    if (clear.depth)
-      std::fill_n(d, n, *clear.depth);
-    else
-      std::memcpy(d, fb.storedDepthRow(y) + x0, n * sizeof(float));
+    if (!clear.color) std::memcpy(color + size_t(y - y0) * kTileSize, fb.storedColorRow(y) + x0, n * sizeof(uint32_t));
+    if (!clear.depth) std::memcpy(depth + size_t(y - y0) * kTileSize, fb.storedDepthRow(y) + x0, n * sizeof(float));
   }
 }
 
