@@ -829,6 +829,17 @@ template <int Count>
                                             unsigned lanes, vec4* out) {
   MipChoice m[Count];
   if (lambdaFree(s)) {
+    // GL_LINEAR on the base level for every quad (baseChoice): straight to its kernel (plane
+    // with GL_LINEAR 3 % faster; the same for GL_NEAREST was no faster).
+    const int base = tex.baseLevel();
+    if (s.magFilter == MagFilter::Linear && base < uniformLevels(tex, s)) {
+      const TextureLevel& l = tex.levelInUse(base);
+      const filter::QuadWrap wrap =
+          filter::quadWrap(s.wrapS, s.wrapT, filter::isPow2(l.width) && filter::isPow2(l.height), s.borderColor);
+      if (Count == 2 ? filter::bilinearQuadPair(&l, &l, wrap, c, lanes, out)
+                     : filter::bilinearQuadBatch({l.texels.data(), l.width, l.height}, wrap, c, Count, lanes, out))
+        return;
+    }
     for (int q = 0; q < Count; ++q) m[q] = baseChoice(tex, s);
   } else {
     quadLambdas<Count, false>(tex, s, c, bias, [&](int q, float l, int) { m[q] = mipAt(tex, s, l); });
