@@ -1,7 +1,8 @@
 // Several quads at once on AVX-512, sixteen lanes to a 512-bit register (see filter_rgba8.hpp):
 // GL_LINEAR_MIPMAP_LINEAR for two quads — a 4x2 stamp — (trilinearQuadPair,
 // trilinearQuadPairCube), lane 4 m + k lane k of the quad on level m of `levels` (quad 0's
-// lower and upper level, then quad 1's, made from the texture's own TextureLevels); GL_LINEAR for up to four quads on one level
+// lower and upper level, then quad 1's, made from the texture's own TextureLevels);
+// GL_LINEAR for up to four quads on one level
 // (bilinearQuadBatch) and GL_NEAREST for up to four, each on a level of its own
 // (nearestQuadBatch), lane 4 m + k lane k of quad m. The coordinate arithmetic, the wrap or
 // the face's texel offset and the Q15 filter run once for all, each lane exactly as the

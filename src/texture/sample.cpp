@@ -651,7 +651,8 @@ template <int Count>
   const __m128 width = _mm_set1_ps(float(b.width)), height = _mm_set1_ps(float(b.height));
   const __m128 l01 = quadLengths2(c, 0, 1, width, height);
   const __m128 l23 = Count == 2 ? l01 : quadLengths2(c, 2, Count == 4 ? 3 : 2, width, height);
-  return _mm_max_ps(_mm_shuffle_ps(l01, l23, _MM_SHUFFLE(3, 1, 3, 1)), _mm_shuffle_ps(l01, l23, _MM_SHUFFLE(2, 0, 2, 0)));
+  return _mm_max_ps(_mm_shuffle_ps(l01, l23, _MM_SHUFFLE(3, 1, 3, 1)),
+                    _mm_shuffle_ps(l01, l23, _MM_SHUFFLE(2, 0, 2, 0)));
 }
 #endif
 
@@ -1726,7 +1727,7 @@ void quadsRedCommon(const Texture& tex, const SamplerState& s, const vec2* c, fl
   // Every quad magnified, without lambda: with no bias and minLod <= 0, lambda <= 0 exactly
   // where rho^2 <= 1 (fastlog2 and log2 are 0 at 1 and below it below), and levelsAt gives
   // the base level alone (NaN fails the test and takes the general path).
-  if (s.lodBias == 0.0f && bias == 0.0f && s.minLod <= 0.0f && s.lodLog2 != LodLog2::Exact) {
+  if (s.lodBias == 0.0f && bias == 0.0f && s.minLod <= 0.0f) {
     constexpr int kAll = (1 << Count) - 1;
     if ((_mm_movemask_ps(_mm_cmple_ps(quadRho2s<Count>(tex, c), _mm_set1_ps(1.0f))) & kAll) == kAll) {
       const TextureLevel& l = tex.levelInUse(tex.baseLevel());
