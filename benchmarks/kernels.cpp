@@ -15,6 +15,8 @@
 #include "texel/pipeline/depth_pass.hpp"
 #include "texel/pipeline/draw.hpp"
 #include "texel/pipeline/simd.hpp"
+#include "texel/scene/camera.hpp"
+#include "texel/shading/basic.hpp"
 #include "texel/texture/sample.hpp"
 
 namespace texel {
@@ -446,6 +448,79 @@ void BM_SampleCubeFilter(benchmark::State& state) {
   state.SetLabel(std::string(f.name) + " " + simd::name(simd::active()));
 }
 BENCHMARK(BM_SampleCubeFilter)->DenseRange(0, 5);
+
+// --- a whole draw: a --shading shader on two large triangles ----------------------------------
+// A shader with its two-pair form hidden: the rasterizer batches four quads, two at a time.
+template <class S>
+struct PairsOnly {
+  using Uniforms = typename S::Uniforms;
+  using Varyings = typename S::Varyings;
+  static constexpr bool hiddenSurfaceRemoval = HiddenSurfaceRemovable<S>;
+  static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return S::vertex(u, in, gl); }
+  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return S::fragment(u, f); }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 c[4]) { S::fragmentQuad(u, q, c); }
+  static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 c[8]) { S::fragmentQuadPair(u, p, c); }
+};
+
+// One 1920x1080 frame (clear + draw) of a textured floor receding to the horizon, as the bench
+// scene `plane` frames it (trilinear, GL_REPEAT, a 1024-texel checkerboard), lit by the
+// shader; forward, one thread. Counts pixels.
+template <class S>
+void drawFloor(benchmark::State& state) {
+  const int w = 1920, h = 1080;
+  std::vector<vec4> checker(size_t(1024) * 1024);
+  for (int y = 0; y < 1024; ++y)
+    for (int x = 0; x < 1024; ++x)
+      checker[size_t(y) * 1024 + size_t(x)] = ((x >> 7) + (y >> 7)) & 1 ? vec4(1) : vec4(0.86f, 0.16f, 0.16f, 1.0f);
+  Texture2D tex(InternalFormat::RGBA8);
+  tex.setLevel(0, 1024, 1024, checker);
+  tex.generateMipmaps();
+  const std::vector<vec3> pos = {{-100, 0, -100}, {100, 0, -100}, {100, 0, 50}, {-100, 0, 50}};
+  const std::vector<vec3> normal(4, vec3(0, 1, 0));
+  const std::vector<vec2> uv = {{0, 0}, {50, 0}, {50, 37.5f}, {0, 37.5f}};
+  const std::vector<uint32_t> indices = {0, 2, 1, 0, 3, 2};
+  VertexArray va;
+  va.setAttrib<vec3>(shaders::kPosition, std::span<const vec3>(pos), 3);
+  va.setAttrib<vec3>(shaders::kNormal, std::span<const vec3>(normal), 3);
+  va.setAttrib<vec2>(shaders::kTexCoord, std::span<const vec2>(uv), 2);
+  Camera cam;
+  cam.eye = vec3(0, 1.5f, 0);
+  cam.target = cam.eye + vec3(0, std::sin(glm::radians(-10.0f)), -std::cos(glm::radians(-10.0f)));
+  cam.fovY = 60.0f;
+  cam.zNear = 0.1f;
+  cam.zFar = 500.0f;
+  shaders::MaterialUniforms u;
+  u.modelView = cam.view();
+  u.projection = cam.projection(float(w) / float(h));
+  u.normalMatrix = glm::transpose(glm::inverse(mat3(u.modelView)));
+  u.texture = &tex;
+  Context ctx(1);
+  ctx.setHiddenSurfaces(HiddenSurfaces::Off);
+  Framebuffer fb(w, h);
+  DrawState st;
+  st.depth = {true, DepthFunc::Less, true};
+  for (auto _ : state) {
+    fb.clearColor(vec4(0.53f, 0.72f, 0.92f, 1.0f));
+    fb.clearDepth(1.0f);
+    draw<S>(ctx, fb, st, va, u, DrawCall::elements(indices));
+    benchmark::DoNotOptimize(fb.colorRow(h / 2));
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * w * h);
+}
+// Arg 0: unlit, flat, gouraud, phong; arg 1: without (0) or with (1) the two-pair form.
+void BM_DrawFloor(benchmark::State& state) {
+  static const char* const names[] = {"unlit", "flat", "gouraud", "phong"};
+  const bool pairs = state.range(1) != 0;
+  switch (state.range(0)) {
+    case 0: pairs ? drawFloor<shaders::Unlit>(state) : drawFloor<PairsOnly<shaders::Unlit>>(state); break;
+    case 1: pairs ? drawFloor<shaders::Flat>(state) : drawFloor<PairsOnly<shaders::Flat>>(state); break;
+    case 2: pairs ? drawFloor<shaders::Gouraud>(state) : drawFloor<PairsOnly<shaders::Gouraud>>(state); break;
+    default: pairs ? drawFloor<shaders::Phong>(state) : drawFloor<PairsOnly<shaders::Phong>>(state); break;
+  }
+  state.SetLabel(std::string(names[state.range(0)]) + (pairs ? ", two-pair form " : ", pair form ") +
+                 simd::name(simd::active()));
+}
+BENCHMARK(BM_DrawFloor)->ArgsProduct({{0, 1, 2, 3}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace texel

@@ -80,6 +80,9 @@ struct TexturedUV {  // gl_Position = uMVP * vec4(aPos, 1); oColor = texture(uTe
   static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
     texture(*u.tex, u.sampler, p, &Varyings::uv, color);
   }
+  static void fragmentQuadPairs(const Uniforms& u, QuadPairs<Varyings>& p, vec4 color[16]) {
+    texture(*u.tex, u.sampler, p, &Varyings::uv, color);
+  }
 };
 
 class PlaneScene : public BenchScene {

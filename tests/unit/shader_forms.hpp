@@ -1,7 +1,7 @@
 // Shared helper of the unit tests that hold a shader's faster forms to its per-lane form:
-// wrappers that hide a shader's pair form (QuadOnly: the rasterizer shades quad by quad) or
-// both its quad and pair forms (PerLane: fragment() lane by lane, always forward — the
-// reference).
+// wrappers that hide a shader's two-pair form (PairOnly: the rasterizer's batches go two
+// quads at a time), its pair and two-pair forms (QuadOnly: quad by quad) or all of its quad
+// forms (PerLane: fragment() lane by lane, always forward — the reference).
 #pragma once
 
 #include "texel/pipeline/draw.hpp"
@@ -17,6 +17,13 @@ struct QuadOnly {
   static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) { return S::vertex(u, in, gl); }
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return S::fragment(u, f); }
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 c[4]) { S::fragmentQuad(u, q, c); }
+};
+
+template <class S>
+struct PairOnly : QuadOnly<S> {
+  static void fragmentQuadPair(const typename S::Uniforms& u, QuadPair<typename S::Varyings>& p, vec4 c[8]) {
+    S::fragmentQuadPair(u, p, c);
+  }
 };
 
 template <class S>

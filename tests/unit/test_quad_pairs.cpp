@@ -2,15 +2,16 @@
 // texel/pipeline/fragment.hpp), whose 2D lookups run as one (textureQuadPair in
 // texel/texture/sample.hpp; the AVX-512 kernel of src/texture/filter_rgba8_pair.cpp). Its
 // contract is identity with the quad form: textureQuadPair's out[4q + k] is textureQuad's
-// out[k] for quad q, and a shader's fragmentQuadPair gives each lane what fragmentQuad gives
-// it. So bit-exactness is the standard here, not a tolerance: every float is compared by its
+// out[k] for quad q, and a shader's fragmentQuadPair (and two-pair fragmentQuadPairs, QuadPairs)
+// gives each lane what fragmentQuad gives it. So bit-exactness is the standard here, not a tolerance: every float is compared by its
 // bits (memcmp), every picture's colour and depth bit for bit.
 //   - the sampler: textureQuadPair against two textureQuad calls on every SIMD level (the
 //     kernels exist on AVX-512 only; the other levels take the fallback, and all agree), over
 //     every kind of footprint, texture, wrap mode, filter and lane mask;
-//   - the rasterizer: a shader with a pair form against its quad form and its per-lane form,
-//     forward and with hidden surfaces removed (where quads of different triangles pair up);
-//   - discard in a pair form;
+//   - the rasterizer: a shader with a two-pair form against its pair form, its quad form and
+//     its per-lane form, forward and with hidden surfaces removed (where quads of different
+//     triangles pair up);
+//   - discard in the pair forms;
 //   - batches: textureQuads (one to four quads at once, the quads of a shader's several
 //     lookups, whose magnified quads share one AVX-512 kernel) against textureQuad quad by quad.
 #include <gtest/gtest.h>
@@ -38,6 +39,7 @@ namespace texel {
 namespace {
 
 using test::differing;
+using test::PairOnly;
 using test::PerLane;
 using test::QuadOnly;
 using test::Picture;
@@ -404,16 +406,17 @@ TEST(QuadPairs, CubeMapPairsAreTwoQuadsOnEverySimdLevel) {
 }
 
 // --- 2. the rasterizer ---------------------------------------------------------------------
-// A textured, shaded shader in all three forms, gl_FragCoord and gl_FrontFacing included (the
+// A textured, shaded shader in all four forms, gl_FragCoord and gl_FrontFacing included (the
 // scene's triangles face both ways; a pair's quads may be of different triangles). It counts
-// the lanes its pair form shades (breaking hiddenSurfaceRemoval's promise on purpose, to show
-// which paths ran).
+// the lanes its pair and two-pair forms shade (breaking hiddenSurfaceRemoval's promise on
+// purpose, to show which paths ran).
 struct ShadedPair {
   struct Uniforms {
     mat4 mvp;
     const Texture2D* tex;
     SamplerState sampler;
-    std::atomic<int>* pairLanes = nullptr;
+    std::atomic<int>* pairLanes = nullptr;   // the pair and two-pair forms'
+    std::atomic<int>* pairsLanes = nullptr;  // the two-pair form's
   };
   struct Varyings {
     vec2 uv;
@@ -443,8 +446,20 @@ struct ShadedPair {
       color[l] = shade(color[l], p.in(l), q.fragCoord(l & 3), q.frontFacing);
     });
   }
+  static void fragmentQuadPairs(const Uniforms& u, QuadPairs<Varyings>& p, vec4 color[16]) {
+    const int lanes = std::popcount(p.lanes());
+    if (u.pairLanes) u.pairLanes->fetch_add(lanes, std::memory_order_relaxed);
+    if (u.pairsLanes) u.pairsLanes->fetch_add(lanes, std::memory_order_relaxed);
+    texture(*u.tex, u.sampler, p, &Varyings::uv, color);
+    p.forEachLane([&](int l) {
+      const QuadFragment<Varyings>& q = p.quad(l >> 2);
+      color[l] = shade(color[l], p.in(l), q.fragCoord(l & 3), q.frontFacing);
+    });
+  }
 };
 
+static_assert(raster::HasQuadPairsForm<ShadedPair>);
+static_assert(raster::HasQuadPairForm<PairOnly<ShadedPair>> && !raster::HasQuadPairsForm<PairOnly<ShadedPair>>);
 static_assert(raster::HasQuadPairForm<ShadedPair>);
 static_assert(!raster::HasQuadPairForm<QuadOnly<ShadedPair>> && raster::HasQuadForm<QuadOnly<ShadedPair>>);
 static_assert(!raster::HasQuadForm<PerLane<ShadedPair>>);
@@ -517,23 +532,30 @@ TEST(QuadPairs, PairFormDrawsTheQuadAndPerLanePictures) {
         const Picture reference = scene.draw<PerLane<ShadedPair>>(u, HiddenSurfaces::Off, 1);
         const Picture clear = scene.draw<PerLane<ShadedPair>>({mat4(0.0f), tex, s}, HiddenSurfaces::Off, 1);
         ASSERT_GT(differing(reference, clear), size_t(kW * kH) * 8 / 10) << name << ": the scene covers the frame";
-        int lanes[2] = {};  // the pair form's lanes, forward and resolved
+        int lanes[2] = {}, pairsLanes[2] = {};  // the pair forms' lanes, the two-pair form's; forward, resolved
         for (HiddenSurfaces mode : {HiddenSurfaces::Off, HiddenSurfaces::Always})
           for (int threads : {1, 2}) {
             const std::string how = name + (mode == HiddenSurfaces::Off ? ", forward, " : ", resolved, ") +
                                     std::to_string(threads) + " threads";
-            std::atomic<int> counted{0};
+            std::atomic<int> counted{0}, countedPairs{0};
             u.pairLanes = &counted;
-            EXPECT_EQ(differing(scene.draw<ShadedPair>(u, mode, threads), reference), 0u) << how << ", pair form";
+            u.pairsLanes = &countedPairs;
+            EXPECT_EQ(differing(scene.draw<ShadedPair>(u, mode, threads), reference), 0u) << how << ", two-pair form";
             lanes[mode == HiddenSurfaces::Always] = counted.load();
-            u.pairLanes = nullptr;
+            pairsLanes[mode == HiddenSurfaces::Always] = countedPairs.load();
+            u.pairLanes = u.pairsLanes = nullptr;
+            EXPECT_EQ(differing(scene.draw<PairOnly<ShadedPair>>(u, mode, threads), reference), 0u)
+                << how << ", pair form";
             EXPECT_EQ(differing(scene.draw<QuadOnly<ShadedPair>>(u, mode, threads), reference), 0u)
                 << how << ", quad form";
             EXPECT_EQ(differing(scene.draw<PerLane<ShadedPair>>(u, mode, threads), reference), 0u)
                 << how << ", per lane";
           }
-        EXPECT_GT(lanes[1], kW * kH / 2) << name << ": the pair form shades the resolved pass";
+        EXPECT_GT(lanes[1], kW * kH / 2) << name << ": the pair forms shade the resolved pass";
         EXPECT_GT(4 * lanes[0], 5 * lanes[1]) << name << ": forward shades hidden fragments too";
+        // The large triangles' batches (kLargeTriangle) and the resolved pass's full batches.
+        EXPECT_GT(pairsLanes[0], lanes[0] / 10) << name << ": the two-pair form shades forward";
+        EXPECT_GT(pairsLanes[1], lanes[1] / 10) << name << ": the two-pair form shades the resolved pass";
       }
   }
 }
@@ -577,11 +599,18 @@ struct DiscardingPair {
       c[l] = color(c[l], p.in(l));
     });
   }
+  static void fragmentQuadPairs(const Uniforms& u, QuadPairs<Varyings>& p, vec4 c[16]) {
+    texture(*u.tex, u.sampler, p, [](const Varyings& v) { return coord(v); }, c);
+    p.forEachLane([&](int l) {
+      if (cut(u, c[l], p.quad(l >> 2).fragCoord(l & 3))) p.discard(l);
+      c[l] = color(c[l], p.in(l));
+    });
+  }
 };
-static_assert(raster::HasQuadPairForm<DiscardingPair> && !HiddenSurfaceRemovable<DiscardingPair>);
+static_assert(raster::HasQuadPairsForm<DiscardingPair> && !HiddenSurfaceRemovable<DiscardingPair>);
 static_assert(!raster::HasQuadPairForm<QuadOnly<DiscardingPair>>);
 
-TEST(QuadPairs, DiscardInThePairFormWritesWhatTheQuadFormWrites) {
+TEST(QuadPairs, DiscardInThePairFormsWritesWhatTheQuadFormWrites) {
   const TriangleScene scene(8, 160);
   const Texture2D tex = noiseTexture(128, 64, 13);
   DiscardingPair::Uniforms u{scene.mvp, &tex, SamplerState{}};
@@ -590,7 +619,9 @@ TEST(QuadPairs, DiscardInThePairFormWritesWhatTheQuadFormWrites) {
     for (int threads : {1, 2}) {
       const std::string how =
           std::string(mode == HiddenSurfaces::Off ? "off, " : "always, ") + std::to_string(threads) + " threads";
-      EXPECT_EQ(differing(scene.draw<DiscardingPair>(u, mode, threads), reference), 0u) << how << ", pair form";
+      EXPECT_EQ(differing(scene.draw<DiscardingPair>(u, mode, threads), reference), 0u) << how << ", two-pair form";
+      EXPECT_EQ(differing(scene.draw<PairOnly<DiscardingPair>>(u, mode, threads), reference), 0u)
+          << how << ", pair form";
       EXPECT_EQ(differing(scene.draw<QuadOnly<DiscardingPair>>(u, mode, threads), reference), 0u)
           << how << ", quad form";
     }

@@ -16,6 +16,9 @@
 //     static vec4 fragment(const Uniforms&, Fragment<Varyings>& f);
 //     // optional, the same shader on a whole 2x2 quad (QuadFragment in fragment.hpp):
 //     static void fragmentQuad(const Uniforms&, QuadFragment<Varyings>& q, vec4 color[4]);
+//     // optional with it: two quads, and two pairs of them (QuadPair, QuadPairs)
+//     static void fragmentQuadPair(const Uniforms&, QuadPair<Varyings>& p, vec4 color[8]);
+//     static void fragmentQuadPairs(const Uniforms&, QuadPairs<Varyings>& p, vec4 color[16]);
 //     // optional: never discards, no side effects, so hidden fragments may go unshaded
 //     static constexpr bool hiddenSurfaceRemoval = true;
 //     // optional: the quad forms read the varyings only across the lanes (rasterizer.hpp)
@@ -23,7 +26,7 @@
 //   };
 // draw<MyShader>(...) instantiates the pipeline for it, so its functions are inlined into
 // the vertex loop and the raster loop: no virtual call, no std::function per pixel. When the
-// quad form exists the rasterizer runs it instead of fragment(); the two must agree bit for
+// quad forms exist the rasterizer runs them instead of fragment(); all must agree bit for
 // bit on every running lane (tests/unit/test_quad_shaders.cpp holds texel's own to that).
 #pragma once
 

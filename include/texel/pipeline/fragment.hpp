@@ -193,6 +193,29 @@ struct QuadPair {
   }
 };
 
+// Two pairs — four quads — shaded in one call, for a shader's optional two-pair form:
+//   static void fragmentQuadPairs(const Uniforms&, QuadPairs<Varyings>& p, vec4 color[16]);
+// writes color[8 h + l] for each running lane l of p.pair[h], exactly what fragmentQuadPair
+// gives that lane. The rasterizer calls it where it batches a large triangle's quads
+// (QuadBatch in rasterizer.hpp); a 2D lookup then chooses the four quads' levels side by side
+// before their kernels run (texture/sample.hpp). Lane l is lane l % 8 of pair l / 8.
+template <class V>
+struct QuadPairs {
+  QuadPair<V> pair[2];
+
+  unsigned lanes() const { return pair[0].lanes() | pair[1].lanes() << 8; }  // bit l: lane l runs
+  const QuadFragment<V>& quad(int q) const { return pair[q >> 1].quad[q & 1]; }
+  bool runs(int l) const { return pair[l >> 3].runs(l & 7); }
+  const V& in(int l) const { return pair[l >> 3].in(l & 7); }
+  void discard(int l) { pair[l >> 3].discard(l & 7); }
+  // fn(l) for each running lane, in lane order.
+  template <class Fn>
+  void forEachLane(Fn&& fn) const {
+    for (int l = 0; l < 16; ++l)
+      if (runs(l)) fn(l);
+  }
+};
+
 // What a vertex shader writes besides its varyings: gl_Position and gl_PointSize.
 struct VertexOut {
   vec4 position{0, 0, 0, 1};  // gl_Position, clip space

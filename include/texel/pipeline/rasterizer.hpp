@@ -283,6 +283,14 @@ concept HasQuadPairForm = HasQuadForm<Shader> && requires(const typename Shader:
   Shader::fragmentQuadPair(u, p, colors);
 };
 
+// Whether a shader has the optional two-pair form (QuadPairs in fragment.hpp), which the
+// rasterizer then calls on four quads at a time where it batches them.
+template <class Shader>
+concept HasQuadPairsForm = HasQuadPairForm<Shader> && requires(const typename Shader::Uniforms& u,
+                                                             QuadPairs<typename Shader::Varyings>& p, vec4* colors) {
+  Shader::fragmentQuadPairs(u, p, colors);
+};
+
 // Whether a shader's quad and pair forms read the varyings only across the lanes
 // (QuadFragment::inQuad, inLanes), never a lane's struct (in, dFdx, dFdy): it says so with
 //   static constexpr bool varyingsAcrossLanes = true;
@@ -469,15 +477,16 @@ void shadePrepared(const setup::Triangle<N>& t, const DrawState& st, const typen
   writeQuad<Shader, N, kPass>(st, p, colors, discarded);
 }
 
-// Prepared quads waiting to be shaded by a shader's pair form: up to kMax of them, shaded two
-// at a time (a leftover one by the quad form) and then written. The pairs' lookups run back
-// to back, so that the core overlaps one pair's chain of latencies (derivatives, lambda, the
-// levels, the gathers) with the next pair's work. The caller batches only quads whose order
-// does not matter: no pixel in common, and no depth test that another's depth write could
-// change.
-template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
+// Prepared quads waiting to be shaded by a shader's pair form: up to kMax of them, shaded four
+// at a time by the two-pair form where the shader has one, else two at a time (a leftover
+// one by the quad form), and then written. The lookups run back to back, so that the core
+// overlaps one pair's chain of latencies (derivatives, lambda, the levels, the gathers) with
+// the next pair's work. The caller batches only quads whose order does not matter: no pixel
+// in common, and no depth test that another's depth write could change.
+template <class Shader, int N, QuadPass kPass = QuadPass::Forward, int kSize = 4>
 struct QuadBatch {
-  static constexpr int kMax = 4;
+  static_assert(kSize >= 2 && kSize % 2 == 0);
+  static constexpr int kMax = kSize;
   PreparedQuad<Shader, N> quads[kMax];
   const setup::Triangle<N>* triangles[kMax] = {};
   int count = 0;
@@ -497,6 +506,16 @@ struct QuadBatch {
     for (int i = 0; i < count; ++i) clearIdleColors(quads[i], colors + 4 * i);
     unsigned discarded[kMax] = {};
     int k = 0;
+    if constexpr (HasQuadPairsForm<Shader>) {
+      for (; k + 4 <= count; k += 4) {
+        using Pair = QuadPair<typename Shader::Varyings>;
+        QuadPairs<typename Shader::Varyings> pairs{
+            {Pair{{quadFragment(*triangles[k], quads[k]), quadFragment(*triangles[k + 1], quads[k + 1])}},
+             Pair{{quadFragment(*triangles[k + 2], quads[k + 2]), quadFragment(*triangles[k + 3], quads[k + 3])}}}};
+        Shader::fragmentQuadPairs(u, pairs, colors + 4 * k);
+        for (int q = 0; q < 4; ++q) discarded[k + q] = pairs.quad(q).discarded;
+      }
+    }
     for (; k + 2 <= count; k += 2) {
       QuadPair<typename Shader::Varyings> pair{{quadFragment(*triangles[k], quads[k]),
                                                 quadFragment(*triangles[k + 1], quads[k + 1])}};
@@ -695,14 +714,19 @@ void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const T
 }
 
 // The area in pixels, of a triangle's bounding box within a tile, from which the forward
-// pass batches four quads (QuadBatch) rather than shading one pair at a time: measured on
-// the bench scenes, batches of four gain 10 % on `plane`'s two large triangles and lose 5 %
-// on `envmap`'s 30-pixel ones.
+// pass batches quads (QuadBatch) rather than shading one pair at a time: measured on the
+// bench scenes, batches of four gain 10 % on `plane`'s two large triangles and lose 5 % on
+// `envmap`'s 30-pixel ones.
 inline constexpr int kLargeTriangle = 1024;
+// The forward pass's batch: eight quads for a shader with the two-pair form, shaded four at a
+// time (`plane` 7 % faster than four quads two at a time; eight two at a time gained 2 %),
+// else four.
+template <class Shader>
+inline constexpr int kForwardBatch = HasQuadPairsForm<Shader> ? 8 : 4;
 
 // Rasterizes the triangle over the tile: every covered quad interpolated, depth-tested,
 // shaded and written in turn — or, for a shader with a pair form, in batches shaded two quads
-// at a time (the quads of one triangle share no pixel, so one's depth write cannot change
+// at a time, four with a two-pair form (the quads of one triangle share no pixel, so one's depth write cannot change
 // another's test), prepared two at a time too (stamp_prepare.hpp: a large triangle's stamps,
 // a small one's quads as they come).
 template <class Shader, int N>
@@ -716,7 +740,7 @@ void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const Dra
     const int w = std::min(t.maxX + 1, r.x1) - std::max(t.minX, r.x0);
     const int h = std::min(t.maxY + 1, r.y1) - std::max(t.minY, r.y0);
     if (w * h >= kLargeTriangle) {
-      QuadBatch<Shader, N> batch;
+      QuadBatch<Shader, N, QuadPass::Forward, kForwardBatch<Shader>> batch;
       forEachCoveredQuad(
           t, steps, r,
           [&](int qx, int qy, const int64_t e[3], unsigned mask) {

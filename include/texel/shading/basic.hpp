@@ -50,6 +50,16 @@ void baseColor(const MaterialUniforms& u, const QuadPair<V>& p, vec2 V::*uv, vec
   }
 }
 
+// The same for each running lane of two pairs (QuadPairs): all four quads' lookups at once.
+template <class V>
+void baseColor(const MaterialUniforms& u, const QuadPairs<V>& p, vec2 V::*uv, vec4 color[16]) {
+  if (u.texture) {
+    texture(*u.texture, u.sampler, p, uv, color);
+  } else {
+    for (int l = 0; l < 16; ++l) color[l] = u.baseColor;
+  }
+}
+
 // The quad and pair forms of a shader that lights the material's colour quad by quad
 // (Shader::light, on one quad's four lanes at once): the colours looked up, then lit.
 template <class Shader, class V>
@@ -62,6 +72,11 @@ void litQuadPair(const MaterialUniforms& u, const QuadPair<V>& p, vec4 color[8])
   baseColor(u, p, &V::uv, color);  // both quads' lookups at once
   Shader::light(u, p.quad[0], color);
   Shader::light(u, p.quad[1], color + 4);
+}
+template <class Shader, class V>
+void litQuadPairs(const MaterialUniforms& u, const QuadPairs<V>& p, vec4 color[16]) {
+  baseColor(u, p, &V::uv, color);  // all four quads' lookups at once
+  for (int q = 0; q < 4; ++q) Shader::light(u, p.quad(q), color + 4 * q);
 }
 
 // The lit colour of each running lane of a quad, as the shaders' lit() makes it:
@@ -86,6 +101,9 @@ struct Unlit {
     baseColor(u, q, &Varyings::uv, color);
   }
   static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
+    baseColor(u, p, &Varyings::uv, color);
+  }
+  static void fragmentQuadPairs(const Uniforms& u, QuadPairs<Varyings>& p, vec4 color[16]) {
     baseColor(u, p, &Varyings::uv, color);
   }
 };
@@ -130,6 +148,9 @@ struct Flat {
   static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
     litQuadPair<Flat>(u, p, color);
   }
+  static void fragmentQuadPairs(const Uniforms& u, QuadPairs<Varyings>& p, vec4 color[16]) {
+    litQuadPairs<Flat>(u, p, color);
+  }
 };
 
 struct Gouraud {
@@ -155,6 +176,10 @@ struct Gouraud {
     q.forEachLane([&](int l) { color[l] = lit(q.in(l), color[l]); });
   }
   static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
+    baseColor(u, p, &Varyings::uv, color);
+    p.forEachLane([&](int l) { color[l] = lit(p.in(l), color[l]); });
+  }
+  static void fragmentQuadPairs(const Uniforms& u, QuadPairs<Varyings>& p, vec4 color[16]) {
     baseColor(u, p, &Varyings::uv, color);
     p.forEachLane([&](int l) { color[l] = lit(p.in(l), color[l]); });
   }
@@ -195,6 +220,9 @@ struct Phong {
   }
   static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
     litQuadPair<Phong>(u, p, color);
+  }
+  static void fragmentQuadPairs(const Uniforms& u, QuadPairs<Varyings>& p, vec4 color[16]) {
+    litQuadPairs<Phong>(u, p, color);
   }
 };
 

@@ -250,6 +250,36 @@ void texture(const Tex& tex, const SamplerState& s, const QuadPair<V>& p, C V::*
     texture(tex, s, p, [coord](const V& v) { return v.*coord; }, out, bias);
   }
 }
+// texture() in a shader's two-pair form (QuadPairs, fragment.hpp): out[8 h + l] for each
+// running lane l of pair h, exactly what the pair form's texture() gives it. A 2D texture's
+// four quads are looked up in one call (textureQuads: their levels chosen side by side, then
+// the pair kernels); other targets pair by pair.
+template <class Tex, class V, class Fn>
+  requires std::is_invocable_v<Fn, const V&>
+void texture(const Tex& tex, const SamplerState& s, const QuadPairs<V>& p, Fn&& coord, vec4 out[16],
+             float bias = 0.0f) {
+  using C = std::decay_t<std::invoke_result_t<Fn, const V&>>;
+  if constexpr (std::is_same_v<Tex, Texture2D> && std::is_same_v<C, vec2>) {
+    vec2 c[16];
+    for (int l = 0; l < 16; ++l) c[l] = coord(p.in(l));
+    textureQuads(tex, s, c, 4, bias, out, p.lanes());
+  } else {
+    texture(tex, s, p.pair[0], coord, out, bias);
+    texture(tex, s, p.pair[1], coord, out + 8, bias);
+  }
+}
+template <class Tex, class V, class C>
+void texture(const Tex& tex, const SamplerState& s, const QuadPairs<V>& p, C V::*coord, vec4 out[16],
+             float bias = 0.0f) {
+  if constexpr (std::is_same_v<Tex, Texture2D> && std::is_same_v<C, vec2>) {
+    vec2 c[16];
+    for (int q = 0; q < 4; ++q) p.quad(q).inLanes(coord, c + 4 * q);
+    textureQuads(tex, s, c, 4, bias, out, p.lanes());
+  } else {
+    texture(tex, s, p.pair[0], coord, out, bias);
+    texture(tex, s, p.pair[1], coord, out + 8, bias);
+  }
+}
 // textureQueryLod in a fragment shader.
 template <class V>
 vec2 textureQueryLod(const Texture2D& tex, const SamplerState& s, const Fragment<V>& f, vec2 V::*coord) {
