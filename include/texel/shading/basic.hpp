@@ -96,6 +96,7 @@ struct Unlit {
     return {vec2(u.uvTransform * vec3(vec2(in[kTexCoord]), 1.0f))};
   }
   static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
+  static constexpr bool varyingsAcrossLanes = true;    // the quad forms: inLanes only
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) { return baseColor(u, f, &Varyings::uv); }
   static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 color[4]) {
     baseColor(u, q, &Varyings::uv, color);
@@ -204,6 +205,7 @@ struct Phong {
     return vec4(vec3(c) * t.diffuse + t.specular, c.a);
   }
   static constexpr bool hiddenSurfaceRemoval = true;  // no discard, no side effects
+  static constexpr bool varyingsAcrossLanes = true;    // the quad forms: inQuad and inLanes only
   static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
     return lit(u, f.in(), f.frontFacing, baseColor(u, f, &Varyings::uv));
   }
