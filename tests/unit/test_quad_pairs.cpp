@@ -3,8 +3,9 @@
 // texel/texture/sample.hpp; the AVX-512 kernel of src/texture/filter_rgba8_pair.cpp). Its
 // contract is identity with the quad form: textureQuadPair's out[4q + k] is textureQuad's
 // out[k] for quad q, and a shader's fragmentQuadPair (and two-pair fragmentQuadPairs, QuadPairs)
-// gives each lane what fragmentQuad gives it. So bit-exactness is the standard here, not a tolerance: every float is compared by its
-// bits (memcmp), every picture's colour and depth bit for bit.
+// gives each lane what fragmentQuad gives it. So bit-exactness is the standard here, not a
+// tolerance: every float is compared by its bits (memcmp), every picture's colour and depth
+// bit for bit.
 //   - the sampler: textureQuadPair against two textureQuad calls on every SIMD level (the
 //     kernels exist on AVX-512 only; the other levels take the fallback, and all agree), over
 //     every kind of footprint, texture, wrap mode, filter and lane mask;

@@ -726,16 +726,16 @@ inline constexpr int kForwardBatch = HasQuadPairsForm<Shader> ? 8 : 4;
 
 // Rasterizes the triangle over the tile: every covered quad interpolated, depth-tested,
 // shaded and written in turn — or, for a shader with a pair form, in batches shaded two quads
-// at a time, four with a two-pair form (the quads of one triangle share no pixel, so one's depth write cannot change
-// another's test), prepared two at a time too (stamp_prepare.hpp: a large triangle's stamps,
-// a small one's quads as they come).
+// at a time, four with a two-pair form (the quads of one triangle share no pixel, so one's
+// depth write cannot change another's test), prepared two at a time too (stamp_prepare.hpp:
+// a large triangle's stamps, a small one's quads as they come).
 template <class Shader, int N>
 void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const DrawState& st,
                        const typename Shader::Uniforms& u, const PixelTarget& target) {
   const LanePlanes<N> planes = LanePlanes<N>::template of<Shader>(t);
   const EdgeSteps steps = EdgeSteps::of(t);
   if constexpr (HasQuadPairForm<Shader>) {
-    // Batches of four where the triangle covers much of the tile; for the small triangles
+    // Batches where the triangle covers much of the tile; for the small triangles
     // of a finely tessellated mesh, whose quads come a few at a time, one pair at a time.
     const int w = std::min(t.maxX + 1, r.x1) - std::max(t.minX, r.x0);
     const int h = std::min(t.maxY + 1, r.y1) - std::max(t.minY, r.y0);
