@@ -11,15 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "simd_levels.hpp"
 #include "texel/pipeline/depth_pass.hpp"
 
 namespace texel::raster {
 namespace {
 
-struct LevelGuard {  // restores the SIMD level the test started with
-  simd::Level saved = simd::active();
-  ~LevelGuard() { simd::setLevel(saved); }
-};
+using test::LevelGuard;
+
 
 constexpr int kW = 200, kH = 151;  // the depth buffer (an odd height: its last row has no quad row above)
 

@@ -28,6 +28,7 @@
 #include <string_view>
 #include <vector>
 
+#include "simd_levels.hpp"
 #include "shader_forms.hpp"
 #include "test_pictures.hpp"
 #include "texel/error.hpp"
@@ -40,22 +41,14 @@ namespace texel {
 namespace {
 
 using test::differing;
+using test::LevelGuard;
+using test::simdLevels;
 using test::PairOnly;
 using test::PerLane;
 using test::QuadOnly;
 using test::Picture;
 using test::pictureOf;
 
-struct LevelGuard {  // restores the SIMD level the test started with
-  simd::Level saved = simd::active();
-  ~LevelGuard() { simd::setLevel(saved); }
-};
-std::vector<simd::Level> simdLevels() {
-  std::vector<simd::Level> all;
-  for (simd::Level l : {simd::Level::Scalar, simd::Level::AVX2, simd::Level::AVX512})
-    if (int(l) <= int(simd::supported())) all.push_back(l);
-  return all;
-}
 
 // A mipmapped texture of random texels (each channel of each texel its own) in `format`.
 Texture2D noiseTexture(int w, int h, unsigned seed, InternalFormat format = InternalFormat::RGBA8) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "simd_levels.hpp"
 #include "texel/geometry/parametric.hpp"
 #include "shader_forms.hpp"
 #include "test_pictures.hpp"
@@ -27,6 +28,9 @@ namespace texel {
 namespace {
 
 using test::differing;
+using test::LevelGuard;
+using test::simdLevels;
+using test::PairOnly;
 using test::PerLane;
 using test::Picture;
 using test::pictureOf;
@@ -137,6 +141,60 @@ TEST(QuadShaders, UnlitMatchesItsPerLaneForm) { expectQuadFormMatches<shaders::U
 TEST(QuadShaders, FlatMatchesItsPerLaneForm) { expectQuadFormMatches<shaders::Flat>("flat"); }
 TEST(QuadShaders, GouraudMatchesItsPerLaneForm) { expectQuadFormMatches<shaders::Gouraud>("gouraud"); }
 TEST(QuadShaders, PhongMatchesItsPerLaneForm) { expectQuadFormMatches<shaders::Phong>("phong"); }
+
+// Large triangles, whose quads the forward pass batches (eight for a two-pair form, four
+// without it) and, on AVX-512, prepares four side by side (runs, stamp_prepare.hpp): a tilted
+// near quad drawn first, then a far one that it partly hides, so that runs hold quads the
+// depth test leaves wholly hidden. Each form on every SIMD level gives the per-lane picture.
+template <class S>
+void expectLargeTrianglesMatch(const char* name) {
+  LevelGuard guard;
+  const std::vector<vec3> pos = {{-1.5f, -1.0f, -2.5f}, {0.3f, -1.2f, -2.0f}, {0.5f, 1.1f, -2.2f},
+                                 {-1.4f, 0.9f, -2.6f},  {-4.0f, -3.0f, -5.0f}, {4.0f, -3.0f, -6.0f},
+                                 {4.0f, 3.0f, -6.0f},   {-4.0f, 3.0f, -5.0f}};
+  const std::vector<vec3> normals = {{0.2f, 0.1f, 1.0f}, {0.3f, 0.0f, 1.0f}, {0.1f, -0.2f, 1.0f},
+                                     {0.0f, 0.1f, 1.0f}, {0.0f, 0.0f, 1.0f}, {0.1f, 0.1f, 1.0f},
+                                     {-0.1f, 0.2f, 1.0f}, {0.0f, -0.1f, 1.0f}};
+  const std::vector<vec2> uv = {{0, 0}, {3, 0}, {3, 2}, {0, 2}, {0, 0}, {5, 0}, {5, 4}, {0, 4}};
+  const std::vector<uint32_t> indices = {0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7};
+  VertexArray va;
+  va.setAttrib<vec3>(shaders::kPosition, std::span<const vec3>(pos), 3);
+  va.setAttrib<vec3>(shaders::kNormal, std::span<const vec3>(normals), 3);
+  va.setAttrib<vec2>(shaders::kTexCoord, std::span<const vec2>(uv), 2);
+  const Texture2D tex = noiseTexture(64, 32, 9);
+  shaders::MaterialUniforms u;
+  u.projection = perspective(60.0f, 211.0f / 133.0f, 0.5f, 20.0f);
+  u.texture = &tex;
+  DrawState st;
+  st.depth = {true, DepthFunc::Less, true};
+  auto draw = [&]<class Form>(int threads) {
+    Context ctx(threads);
+    ctx.setHiddenSurfaces(HiddenSurfaces::Off);
+    Framebuffer fb(211, 133);
+    fb.clearColor(vec4(0.1f, 0.2f, 0.3f, 1.0f));
+    fb.clearDepth(1.0f);
+    texel::draw<Form>(ctx, fb, st, va, u, DrawCall::elements(indices));
+    return pictureOf(fb);
+  };
+  for (const MinFilter min : {MinFilter::LinearMipmapLinear, MinFilter::Nearest}) {
+    u.sampler.minFilter = min;
+    const Picture perLane = draw.template operator()<PerLane<S>>(1);
+    for (simd::Level level : simdLevels()) {
+      simd::setLevel(level);
+      for (int threads : {1, 2}) {
+        const std::string how = std::string(name) + ", min filter " + std::to_string(int(min)) + ", " +
+                                simd::name(level) + ", " + std::to_string(threads) + " threads";
+        EXPECT_EQ(differing(draw.template operator()<S>(threads), perLane), 0u) << how;
+        EXPECT_EQ(differing(draw.template operator()<PairOnly<S>>(threads), perLane), 0u) << how << ", pair form";
+        EXPECT_EQ(differing(draw.template operator()<QuadOnly<S>>(threads), perLane), 0u) << how << ", quad form";
+      }
+    }
+  }
+}
+TEST(QuadShaders, UnlitMatchesOnLargeTriangles) { expectLargeTrianglesMatch<shaders::Unlit>("unlit"); }
+TEST(QuadShaders, FlatMatchesOnLargeTriangles) { expectLargeTrianglesMatch<shaders::Flat>("flat"); }
+TEST(QuadShaders, GouraudMatchesOnLargeTriangles) { expectLargeTrianglesMatch<shaders::Gouraud>("gouraud"); }
+TEST(QuadShaders, PhongMatchesOnLargeTriangles) { expectLargeTrianglesMatch<shaders::Phong>("phong"); }
 
 // The lit shaders' quad forms turn the normal for back faces (gl_FrontFacing false) and for
 // the far side of a face as their per-lane forms do: only the back faces drawn, and the light

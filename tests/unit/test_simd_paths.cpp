@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "simd_levels.hpp"
 #include "texel/pipeline/simd.hpp"
 #include "texel/scene/bench_scenes.hpp"
 #include "texel/texture/sample.hpp"
@@ -15,11 +16,9 @@
 namespace texel {
 namespace {
 
+using test::LevelGuard;
+
 // Restores the level the test started with.
-struct LevelGuard {
-  simd::Level saved = simd::active();
-  ~LevelGuard() { simd::setLevel(saved); }
-};
 
 std::vector<uint32_t> renderScene(const std::string& name, int w, int h, int threads) {
   const auto scene = makeBenchScene(name);

@@ -6,9 +6,10 @@
 //   - the walk: with a stamp callback it visits the very quads, masks and order it visits
 //     without one, each stamp two quads wholly covered;
 //   - prepareStamp and prepareQuadPair on AVX2 against the scalar level's two prepareQuad
-//     calls: depth, 1/w, every varying of each qualifier (smooth with both perspective hints,
-//     noperspective, flat), the lanes that pass each of the eight depth functions (ties
-//     included), partly covered quads, the pixels.
+//     calls, and prepareRun (four quads side by side, AVX-512) against four: depth, 1/w,
+//     every varying of each qualifier (smooth with both perspective hints, noperspective,
+//     flat), the lanes that pass each of the eight depth functions (ties included), partly
+//     covered quads, the pixels.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,15 +18,14 @@
 #include <tuple>
 #include <vector>
 
+#include "simd_levels.hpp"
 #include "texel/pipeline/rasterizer.hpp"
 
 namespace texel::raster {
 namespace {
 
-struct LevelGuard {  // restores the SIMD level the test started with
-  simd::Level saved = simd::active();
-  ~LevelGuard() { simd::setLevel(saved); }
-};
+using test::LevelGuard;
+
 
 // Varyings of every qualifier, read across the lanes only, so that stamps take the AVX2 path.
 struct StampShader {
@@ -207,6 +207,50 @@ TEST(StampPrepare, StampsAreTwoPreparedQuadsForEveryDepthFunctionAndHint) {
         });
   }
   EXPECT_GT(stamps, 1000);
+  EXPECT_GT(partial, 100);  // the depth test left some quads partly (or not) live
+}
+
+TEST(StampPrepare, RunsAreFourPreparedQuadsForEveryDepthFunctionAndHint) {
+  if (simd::supported() < simd::Level::AVX512) GTEST_SKIP() << "no AVX-512 on this CPU";
+  LevelGuard guard;
+  std::mt19937 rng(7);
+  Buffers b;
+  int runs = 0, partial = 0;
+  for (int n = 0; n < 160; ++n) {
+    Case c;
+    if (!c.make(rng, n, b)) continue;
+    const auto& [planes, steps, st] = std::tie(c.planes, c.steps, c.st);
+    simd::setLevel(simd::Level::AVX512);
+    if (!preparesRuns<StampShader>(steps)) continue;  // beyond 2^51: stamps and quads only
+    const LaneCoverage coverage(c.t, steps);
+    forEachCoveredQuad(
+        c.t, steps, c.r, [](int, int, const int64_t*, unsigned) {},
+        [&](int qx, int qy, const int64_t e[3]) {
+          // A run where the stamp after this one is wholly covered and inside the tile too.
+          int64_t at[4][3];
+          bool whole = true;
+          for (int j = 0; j < 4; ++j) {
+            for (int i = 0; i < 3; ++i) at[j][i] = e[i] + 2 * j * steps.stepX[i];
+            whole = whole && (coverage.of(at[j]) & lanesInside(c.r, qx + 2 * j, qy)) == 0xfu;
+          }
+          if (!whole) return false;
+          Prepared run[4], quads[4];
+          const unsigned ready = prepareRun<StampShader, kN>(planes, st, b.target, qx, qy, e, steps, run);
+          unsigned expected = 0;
+          for (int j = 0; j < 4; ++j)
+            if (prepareQuad<StampShader, kN>(planes, st, b.target, qx + 2 * j, qy, at[j], steps, 0xfu, quads[j]))
+              expected |= 1u << j;
+          EXPECT_EQ(ready, expected) << "at " << qx << "," << qy;
+          const char* names[] = {"quad 0", "quad 1", "quad 2", "quad 3"};
+          for (int j = 0; j < 4; ++j) {
+            if (expected & (1u << j)) expectSame(run[j], quads[j], names[j]);
+            if (run[j].live != 0xfu) ++partial;
+          }
+          ++runs;
+          return false;  // the walk goes on quad by quad: the next stamp may start a run too
+        });
+  }
+  EXPECT_GT(runs, 1000);
   EXPECT_GT(partial, 100);  // the depth test left some quads partly (or not) live
 }
 

@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "simd_levels.hpp"
 #include "texel/pipeline/simd.hpp"
 #include "texel/texture/sample.hpp"
 
@@ -19,10 +20,8 @@ using namespace texel;
 
 namespace {
 
-struct LevelGuard {  // restores the SIMD level the test started with
-  simd::Level saved = simd::active();
-  ~LevelGuard() { simd::setLevel(saved); }
-};
+using test::LevelGuard;
+
 
 std::vector<simd::Level> levels() {
   std::vector<simd::Level> all;

@@ -9,16 +9,15 @@
 #include <random>
 #include <vector>
 
+#include "simd_levels.hpp"
 #include "texel/pipeline/simd.hpp"
 #include "texel/texture/sample.hpp"
 
 namespace texel {
 namespace {
 
-struct LevelGuard {
-  simd::Level saved = simd::active();
-  ~LevelGuard() { simd::setLevel(saved); }
-};
+using test::LevelGuard;
+
 
 uint32_t rgba8(unsigned r, unsigned g, unsigned b, unsigned a) { return r | g << 8 | b << 16 | a << 24; }
 

@@ -500,6 +500,16 @@ struct QuadBatch {
     if (ready & 1u) add(t);
     if (ready & 2u) add(t);
   }
+  // A run of t prepared at next() and the three quads after it (prepareRun; room for four):
+  // the quads that are ready (bit j of `ready`) join the batch, in their order.
+  void addRun(const setup::Triangle<N>& t, unsigned ready) {
+    const int first = count;
+    for (int j = 0; j < 4; ++j) {
+      if (!(ready & (1u << j))) continue;
+      if (count != first + j) quads[count] = quads[first + j];
+      add(t);
+    }
+  }
 
   void shade(const DrawState& st, const typename Shader::Uniforms& u) {
     vec4 colors[4 * kMax];
@@ -741,6 +751,19 @@ void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const Dra
     const int h = std::min(t.maxY + 1, r.y1) - std::max(t.minY, r.y0);
     if (w * h >= kLargeTriangle) {
       QuadBatch<Shader, N, QuadPass::Forward, kForwardBatch<Shader>> batch;
+      auto stamp = [&](int qx, int qy, const int64_t e[3]) {
+        if (batch.count + 2 > batch.kMax) batch.shade(st, u);
+        batch.addStamp(t, prepareStamp<Shader, N>(planes, st, target, qx, qy, e, steps, &batch.next()));
+        if (batch.count == batch.kMax) batch.shade(st, u);
+      };
+      // Where the CPU has AVX-512, a stamp waits for the next: side by side, the two are a run
+      // of four quads prepared at once (prepareRun).
+      const bool runs = preparesRuns<Shader>(steps);
+      struct {
+        int qx, qy;
+        int64_t e[3];
+        bool waiting = false;
+      } held;
       forEachCoveredQuad(
           t, steps, r,
           [&](int qx, int qy, const int64_t e[3], unsigned mask) {
@@ -749,11 +772,24 @@ void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const Dra
             if (batch.count == batch.kMax) batch.shade(st, u);
           },
           [&](int qx, int qy, const int64_t e[3]) {
-            if (batch.count + 2 > batch.kMax) batch.shade(st, u);
-            batch.addStamp(t, prepareStamp<Shader, N>(planes, st, target, qx, qy, e, steps, &batch.next()));
-            if (batch.count == batch.kMax) batch.shade(st, u);
+            if (!runs) {
+              stamp(qx, qy, e);
+              return true;
+            }
+            if (held.waiting) {
+              if (held.qy == qy && held.qx + 4 == qx) {
+                if (batch.count + 4 > batch.kMax) batch.shade(st, u);
+                batch.addRun(t, prepareRun<Shader, N>(planes, st, target, held.qx, qy, held.e, steps, &batch.next()));
+                if (batch.count == batch.kMax) batch.shade(st, u);
+                held.waiting = false;
+                return true;
+              }
+              stamp(held.qx, held.qy, held.e);
+            }
+            held = {qx, qy, {e[0], e[1], e[2]}, true};
             return true;
           });
+      if (held.waiting) stamp(held.qx, held.qy, held.e);
       if (batch.count) batch.shade(st, u);
     } else {
       // The covered quads two at a time as the walk finds them (prepareQuadPair), and those

@@ -1,15 +1,17 @@
-// texel/pipeline/stamp_prepare.hpp — two quads interpolated and depth-tested at once:
-// prepareQuad's work for both on the eight lanes of an AVX2 register (prepareQuadPair), among
-// them two horizontally adjacent quads of a triangle, a 4x2 stamp (prepareStamp). Part of
-// rasterizer.hpp, which includes it after prepareQuad.
+// texel/pipeline/stamp_prepare.hpp — quads interpolated and depth-tested several at once:
+// prepareQuad's work for two on the eight lanes of an AVX2 register (prepareQuadPair), among
+// them two horizontally adjacent quads of a triangle, a 4x2 stamp (prepareStamp), and for
+// four side by side, a run of 8x2 pixels, on the sixteen lanes of an AVX-512 register
+// (prepareRun). Part of rasterizer.hpp, which includes it after prepareQuad.
 //
 // The walk (forEachCoveredQuad) hands over a stamp where both quads lie wholly inside the
-// triangle and the tile; the small triangles' quads are taken two at a time as they come
-// (prepareQuadPair). Each lane's barycentrics, depth, depth test, 1/w and varyings are the IEEE operations
-// prepareQuad performs, in its order (no multiply-add is fused: the target is AVX2 without
-// FMA), so both quads come out bit for bit as two prepareQuad calls make them; without AVX2
-// (simd.hpp), for a shader that reads a lane's struct, or for an edge function beyond 2^51,
-// they are two such calls.
+// triangle and the tile, and the rasterizer makes two such stamps side by side a run; the
+// small triangles' quads are taken two at a time as they come (prepareQuadPair). Each lane's
+// barycentrics, depth, depth test, 1/w and varyings are the IEEE operations prepareQuad
+// performs, in its order (no multiply-add is fused: the AVX2 target has no FMA, and the
+// AVX-512 code rounds each operation itself), so the quads come out bit for bit as
+// prepareQuad calls make them; without AVX2 (simd.hpp), for a shader that reads a lane's
+// struct, or for an edge function beyond 2^51, they are such calls.
 #pragma once
 
 #include <cstdint>
@@ -165,7 +167,156 @@ TEXEL_STAMP_AVX2 unsigned prepareQuadPairAvx2(const LanePlanes<N>& planes, const
 
 #undef TEXEL_STAMP_AVX2
 
+#define TEXEL_RUN_AVX512 __attribute__((target("avx2,avx512f,avx512dq")))
+
+// Sixteen lanes' IEEE operations, each rounded once: embedded round-to-nearest (the default
+// rounding) makes them builtins, which GCC never fuses into a multiply-add as it may the
+// plain intrinsics' vector operators where the target has FMA (AVX-512 has). The masked
+// forms, all lanes set: GCC 12's unmasked ones pass an undefined register it then warns of.
+constexpr int kNearest = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+[[gnu::always_inline]] TEXEL_RUN_AVX512 inline __m512 add16(__m512 a, __m512 b) {
+  return _mm512_mask_add_round_ps(a, 0xffff, a, b, kNearest);
+}
+[[gnu::always_inline]] TEXEL_RUN_AVX512 inline __m512 sub16(__m512 a, __m512 b) {
+  return _mm512_mask_sub_round_ps(a, 0xffff, a, b, kNearest);
+}
+[[gnu::always_inline]] TEXEL_RUN_AVX512 inline __m512 mul16(__m512 a, __m512 b) {
+  return _mm512_mask_mul_round_ps(a, 0xffff, a, b, kNearest);
+}
+[[gnu::always_inline]] TEXEL_RUN_AVX512 inline __m512 div16(__m512 a, __m512 b) {
+  return _mm512_mask_div_round_ps(a, 0xffff, a, b, kNearest);
+}
+// One of the triangle's planes (a Lanes4 splat, LanePlanes) in all sixteen lanes.
+[[gnu::always_inline]] TEXEL_RUN_AVX512 inline __m512 allQuads(const Lanes4& v) {
+  return _mm512_set1_ps(_mm_cvtss_f32(v.v));
+}
+
+// pairBarycentric of a run's four quads, quad j's edge function at its lane 2 e + j quadStep:
+// int64 to float in one rounding (exact as doubles below 2^51, so the pair's two steps give
+// the same float), times invArea. Quad j's lanes 4 j .. 4 j + 3.
+[[gnu::always_inline]] TEXEL_RUN_AVX512 inline __m512 runBarycentric(int64_t e, int64_t quadStep,
+                                                                     const int64_t offset[4], __m512 invArea) {
+  const __m512i lanes = _mm512_mask_broadcast_i64x4(_mm512_setzero_si512(), 0xff,
+                                                    _mm256_loadu_si256(reinterpret_cast<const __m256i*>(offset)));
+  const __m512i step = _mm512_set1_epi64(quadStep);
+  const __m512i quads01 = _mm512_add_epi64(_mm512_set1_epi64(e), _mm512_mask_mov_epi64(_mm512_setzero_si512(), 0xf0, step));
+  const __m512i quads23 = _mm512_add_epi64(quads01, _mm512_add_epi64(step, step));
+  const __m256 f01 = _mm512_cvtepi64_ps(_mm512_add_epi64(quads01, lanes));
+  const __m256 f23 = _mm512_cvtepi64_ps(_mm512_add_epi64(quads23, lanes));
+  return mul16(_mm512_insertf32x8(_mm512_castps256_ps512(f01), f23, 1), invArea);
+}
+
+// Quad j's four lanes of v (lanes 4 j .. 4 j + 3) to q_j.
+[[gnu::always_inline]] TEXEL_RUN_AVX512 inline void storeQuarters(__m512 v, float* q0, float* q1, float* q2,
+                                                                  float* q3) {
+  const __m128 none = _mm_setzero_ps();
+  _mm_storeu_ps(q0, _mm512_mask_extractf32x4_ps(none, 0xf, v, 0));
+  _mm_storeu_ps(q1, _mm512_mask_extractf32x4_ps(none, 0xf, v, 1));
+  _mm_storeu_ps(q2, _mm512_mask_extractf32x4_ps(none, 0xf, v, 2));
+  _mm_storeu_ps(q3, _mm512_mask_extractf32x4_ps(none, 0xf, v, 3));
+}
+
+// depthPasses on sixteen lanes: bit k set where lane k passes.
+[[gnu::always_inline]] TEXEL_RUN_AVX512 inline unsigned runDepthPasses(DepthFunc func, __m512 z, __m512 stored) {
+  switch (func) {
+    case DepthFunc::Never: return 0u;
+    case DepthFunc::Less: return _mm512_cmp_ps_mask(z, stored, _CMP_LT_OQ);
+    case DepthFunc::Equal: return _mm512_cmp_ps_mask(z, stored, _CMP_EQ_OQ);
+    case DepthFunc::LEqual: return _mm512_cmp_ps_mask(z, stored, _CMP_LE_OQ);
+    case DepthFunc::Greater: return _mm512_cmp_ps_mask(z, stored, _CMP_GT_OQ);
+    case DepthFunc::NotEqual: return _mm512_cmp_ps_mask(z, stored, _CMP_NEQ_UQ);  // true for NaN, as !=
+    case DepthFunc::GEqual: return _mm512_cmp_ps_mask(z, stored, _CMP_GE_OQ);
+    case DepthFunc::Always: return 0xffffu;
+  }
+  return 0u;
+}
+
+// prepareQuad of a run, four quads side by side wholly inside the triangle and the tile: quad
+// j at (qx + 2 j, qy), whose lane 2 has the edge functions e + j (2 stepX), into p[j], each
+// lane's operations prepareQuadPairAvx2's (prepareQuad's) on sixteen AVX-512 lanes. Bit j of
+// the result: quad j is ready to shade.
+template <class Shader, int N, QuadPass kPass>
+TEXEL_RUN_AVX512 unsigned prepareRunAvx512(const LanePlanes<N>& planes, const EdgeSteps& steps, const DrawState& st,
+                                           const PixelTarget& target, int qx, int qy, const int64_t e[3],
+                                           PreparedQuad<Shader, N>* p) {
+  static constexpr Qualifiers<typename Shader::Varyings> kQualifiers = shaderQualifiers<Shader>();
+  const bool perspective = st.perspective == PerspectiveHint::Nicest;
+  const __m512 invArea = allQuads(planes.invArea);
+  const __m512 l1 = runBarycentric(e[1], 2 * steps.stepX[1], steps.lanes1, invArea);
+  const __m512 l2 = runBarycentric(e[2], 2 * steps.stepX[2], steps.lanes2, invArea);
+  const __m512 zSum = add16(add16(allQuads(planes.z0), mul16(l1, allQuads(planes.dz1))), mul16(l2, allQuads(planes.dz2)));
+  const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
+  const __m512 z = _mm512_mask_min_ps(one, 0xffff, _mm512_mask_max_ps(zero, 0xffff, zSum, zero), one);  // clamp01
+  const __m512 l0 = sub16(sub16(one, l1), l2);
+  for (int j = 0; j < 4; ++j) {
+    p[j].px = QuadPixels(target, qx + 2 * j, qy);
+    p[j].qx = qx + 2 * j;
+    p[j].qy = qy;
+    p[j].live = 0xfu;
+  }
+  if constexpr (kPass == QuadPass::Forward) {
+    if (st.depth.test) {  // depthTest on all four: each row's eight pixels in one load
+      const __m512 top = _mm512_castps256_ps512(_mm256_loadu_ps(p[0].px.depth[0]));
+      const __m512 bottom = _mm512_castps256_ps512(_mm256_loadu_ps(p[0].px.depth[1]));
+      // quad j's lanes: top 2 j, 2 j + 1, bottom 2 j, 2 j + 1 (bottom's indices from 16 on)
+      const __m512i order = _mm512_setr_epi32(0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23);
+      const unsigned passes = runDepthPasses(st.depth.func, z, _mm512_permutex2var_ps(top, order, bottom));
+      for (int j = 0; j < 4; ++j) p[j].live = (passes >> (4 * j)) & 0xfu;
+    }
+  }
+  const __m512 p0 = mul16(l0, allQuads(planes.invW0));
+  const __m512 p1 = mul16(l1, allQuads(planes.invW1));
+  const __m512 p2 = mul16(l2, allQuads(planes.invW2));
+  const __m512 sum = add16(add16(p0, p1), p2);
+  // Eq. 14.9's perspective-correct barycentrics where 1/w is finite, as prepareQuad.
+  const __mmask16 finite = _mm512_cmp_ps_mask(sum, _mm512_setzero_ps(), _CMP_GT_OQ) &
+                           _mm512_cmp_ps_mask(sum, _mm512_set1_ps(3.0e38f), _CMP_LT_OQ);
+  const __m512 b1 = _mm512_mask_blend_ps(finite, l1, div16(p1, sum));
+  const __m512 b2 = _mm512_mask_blend_ps(finite, l2, div16(p2, sum));
+  storeQuarters(z, p[0].z, p[1].z, p[2].z, p[3].z);
+  storeQuarters(sum, p[0].oneOverW, p[1].oneOverW, p[2].oneOverW, p[3].oneOverW);
+  for (int k = 0; k < N; ++k) {
+    const Qualifier qualifier = kQualifiers[size_t(k)];
+    __m512 v = allQuads(planes.a0[k]);
+    if (qualifier != Qualifier::Flat) {
+      const bool smooth = qualifier == Qualifier::Smooth && perspective;
+      v = add16(add16(v, mul16(smooth ? b1 : l1, allQuads(planes.d1[k]))), mul16(smooth ? b2 : l2, allQuads(planes.d2[k])));
+    }
+    auto lanes = [k, p](int j) { return reinterpret_cast<float*>(&p[j].varyingLanes[k]); };
+    storeQuarters(v, lanes(0), lanes(1), lanes(2), lanes(3));
+  }
+  unsigned ready = 0;
+  for (int j = 0; j < 4; ++j) ready |= unsigned(p[j].live != 0) << j;
+  return ready;
+}
+
+#undef TEXEL_RUN_AVX512
+
 #endif
+
+// Whether prepareRun takes a run: AVX-512, a shader that reads its varyings across the lanes,
+// edge functions below 2^51.
+template <class Shader>
+bool preparesRuns(const EdgeSteps& steps) {
+#if defined(__x86_64__)
+  if constexpr (ReadsVaryingsAcrossLanes<Shader>) return steps.below2p51 && simd::active() == simd::Level::AVX512;
+#endif
+  return false;
+}
+
+// prepareQuad of a run of four quads wholly inside the triangle and the tile, p[j] at
+// (qx + 2 j, qy), whose lane 2 has the edge functions e + j (2 stepX), where preparesRuns holds.
+// Bit j of the result: quad j is ready to shade.
+template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
+unsigned prepareRun(const LanePlanes<N>& planes, const DrawState& st, const PixelTarget& target, int qx, int qy,
+                    const int64_t e[3], const EdgeSteps& steps, PreparedQuad<Shader, N>* p) {
+#if defined(__x86_64__)
+  return prepareRunAvx512<Shader, N, kPass>(planes, steps, st, target, qx, qy, e, p);
+#else
+  (void)planes, (void)st, (void)target, (void)qx, (void)qy, (void)e, (void)steps, (void)p;
+  return 0u;
+#endif
+}
 
 // prepareQuad of two covered quads of the triangle with `planes` and `steps`, into p[0] and
 // p[1]: on AVX2 at once, else one by one. Bit q of the result: quad q is ready to shade
