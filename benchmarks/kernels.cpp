@@ -130,9 +130,43 @@ struct AcrossLanes {
   static vec4 fragment(const Uniforms&, Fragment<Varyings>&) { return vec4(1.0f); }
   static void fragmentQuad(const Uniforms&, QuadFragment<Varyings>&, vec4[4]) {}
 };
+// prepareTile's runs: each stamp held back until the next, and the two prepared as one run
+// where they lie side by side, as rasterizeTriangle takes them.
+template <class Shader, int N>
+void prepareRuns(benchmark::State& state, const setup::Triangle<N>& t, const raster::LanePlanes<N>& planes,
+                 const raster::EdgeSteps& steps, const DrawState& st, const raster::PixelTarget& target,
+                 const raster::TileRect& r) {
+  raster::PreparedQuad<Shader, N> p[4];
+  unsigned live = 0;
+  for (auto _ : state) {
+    int heldX = -1, heldY = -1;
+    int64_t held[3] = {};
+    auto quad = [&](int qx, int qy, const int64_t e[3], unsigned mask) {
+      live += raster::prepareQuad<Shader, N>(planes, st, target, qx, qy, e, steps, mask, p[0]) ? p[0].live : 0;
+    };
+    raster::forEachCoveredQuad(t, steps, r, quad, [&](int qx, int qy, const int64_t e[3]) {
+      if (heldY == qy && heldX + 4 == qx) {
+        live += raster::prepareRun<Shader, N>(planes, st, target, heldX, qy, held, steps, p) ? p[3].live : 0;
+        heldY = -1;
+        return true;
+      }
+      if (heldY >= 0)
+        live += raster::prepareStamp<Shader, N>(planes, st, target, heldX, heldY, held, steps, p) ? p[1].live : 0;
+      heldX = qx, heldY = qy;
+      std::copy(e, e + 3, held);
+      return true;
+    });
+    if (heldY >= 0)
+      live += raster::prepareStamp<Shader, N>(planes, st, target, heldX, heldY, held, steps, p) ? p[1].live : 0;
+  }
+  benchmark::DoNotOptimize(live);
+  state.SetItemsProcessed(int64_t(state.iterations()) * 32 * 32);  // quads
+}
+
 // Every quad of a 64x64 tile wholly inside one triangle, depth-tested (GL_LESS) and
 // interpolated with perspective: Arg 0 one quad at a time (prepareQuad), 1 two at a time
-// (prepareQuadPair: AVX2 where the CPU has it), 2 as stamps (prepareStamp); Arg 1: N.
+// (prepareQuadPair: AVX2 where the CPU has it), 2 as stamps (prepareStamp), 3 as runs of two
+// stamps side by side (prepareRun, where the CPU has AVX-512; else stamps); Arg 1: N.
 template <int N>
 void prepareTile(benchmark::State& state) {
   using Shader = AcrossLanes<N>;
@@ -160,6 +194,7 @@ void prepareTile(benchmark::State& state) {
   raster::CoveredQuad covered[2];
   unsigned live = 0;
   const int form = int(state.range(0));
+  if (form == 3 && raster::preparesRuns<Shader>(steps)) return prepareRuns<Shader>(state, t, planes, steps, st, target, r);
   for (auto _ : state) {
     int waiting = 0;
     auto quad = [&](int qx, int qy, const int64_t e[3], unsigned mask) {
@@ -172,7 +207,7 @@ void prepareTile(benchmark::State& state) {
       waiting = 0;
       live += raster::prepareQuadPair<Shader, N>(planes, steps, st, target, covered, p) ? p[1].live : 0;
     };
-    if (form == 2) {
+    if (form == 2 || form == 3) {
       raster::forEachCoveredQuad(t, steps, r, quad, [&](int qx, int qy, const int64_t e[3]) {
         live += raster::prepareStamp<Shader, N>(planes, st, target, qx, qy, e, steps, p) ? p[1].live : 0;
         return true;
@@ -192,7 +227,7 @@ void BM_PrepareQuads(benchmark::State& state) {
     default: return prepareTile<11>(state);
   }
 }
-BENCHMARK(BM_PrepareQuads)->ArgsProduct({{0, 1, 2}, {2, 3, 6, 11}});
+BENCHMARK(BM_PrepareQuads)->ArgsProduct({{0, 1, 2, 3}, {2, 3, 6, 11}});
 
 // --- the vertex stage: fetch (float attributes) and a transform ----------------------------
 void BM_VertexStage(benchmark::State& state) {

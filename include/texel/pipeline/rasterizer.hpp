@@ -751,45 +751,43 @@ void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const Dra
     const int h = std::min(t.maxY + 1, r.y1) - std::max(t.minY, r.y0);
     if (w * h >= kLargeTriangle) {
       QuadBatch<Shader, N, QuadPass::Forward, kForwardBatch<Shader>> batch;
+      auto quad = [&](int qx, int qy, const int64_t e[3], unsigned mask) {
+        if (!prepareQuad<Shader, N>(planes, st, target, qx, qy, e, steps, mask, batch.next())) return;
+        batch.add(t);
+        if (batch.count == batch.kMax) batch.shade(st, u);
+      };
       auto stamp = [&](int qx, int qy, const int64_t e[3]) {
         if (batch.count + 2 > batch.kMax) batch.shade(st, u);
         batch.addStamp(t, prepareStamp<Shader, N>(planes, st, target, qx, qy, e, steps, &batch.next()));
         if (batch.count == batch.kMax) batch.shade(st, u);
+        return true;
       };
-      // Where the CPU has AVX-512, a stamp waits for the next: side by side, the two are a run
-      // of four quads prepared at once (prepareRun).
-      const bool runs = preparesRuns<Shader>(steps);
-      struct {
-        int qx, qy;
-        int64_t e[3];
-        bool waiting = false;
-      } held;
-      forEachCoveredQuad(
-          t, steps, r,
-          [&](int qx, int qy, const int64_t e[3], unsigned mask) {
-            if (!prepareQuad<Shader, N>(planes, st, target, qx, qy, e, steps, mask, batch.next())) return;
-            batch.add(t);
-            if (batch.count == batch.kMax) batch.shade(st, u);
-          },
-          [&](int qx, int qy, const int64_t e[3]) {
-            if (!runs) {
-              stamp(qx, qy, e);
+      if (preparesRuns<Shader>(steps)) {
+        // Where the CPU has AVX-512, a stamp waits for the next: side by side, the two are a
+        // run of four quads prepared at once (prepareRun).
+        struct {
+          int qx, qy;
+          int64_t e[3];
+          bool waiting = false;
+        } held;
+        forEachCoveredQuad(t, steps, r, quad, [&](int qx, int qy, const int64_t e[3]) {
+          if (held.waiting) {
+            if (held.qy == qy && held.qx + 4 == qx) {
+              if (batch.count + 4 > batch.kMax) batch.shade(st, u);
+              batch.addRun(t, prepareRun<Shader, N>(planes, st, target, held.qx, qy, held.e, steps, &batch.next()));
+              if (batch.count == batch.kMax) batch.shade(st, u);
+              held.waiting = false;
               return true;
             }
-            if (held.waiting) {
-              if (held.qy == qy && held.qx + 4 == qx) {
-                if (batch.count + 4 > batch.kMax) batch.shade(st, u);
-                batch.addRun(t, prepareRun<Shader, N>(planes, st, target, held.qx, qy, held.e, steps, &batch.next()));
-                if (batch.count == batch.kMax) batch.shade(st, u);
-                held.waiting = false;
-                return true;
-              }
-              stamp(held.qx, held.qy, held.e);
-            }
-            held = {qx, qy, {e[0], e[1], e[2]}, true};
-            return true;
-          });
-      if (held.waiting) stamp(held.qx, held.qy, held.e);
+            stamp(held.qx, held.qy, held.e);
+          }
+          held = {qx, qy, {e[0], e[1], e[2]}, true};
+          return true;
+        });
+        if (held.waiting) stamp(held.qx, held.qy, held.e);
+      } else {
+        forEachCoveredQuad(t, steps, r, quad, stamp);
+      }
       if (batch.count) batch.shade(st, u);
     } else {
       // The covered quads two at a time as the walk finds them (prepareQuadPair), and those
