@@ -307,17 +307,18 @@ struct CubeQuadLanes {
 // on the cube map's consecutive levels quadQ[0] (lower) and quadQ[1] (upper), read where the
 // texture keeps them, as trilinearQuadPair's. out[4q + k] is exactly what
 // trilinearQuadCube gives that lane, all sixteen footprints in 512-bit registers
-// (filter_rgba8_pair.cpp). Only with AVX-512; returns false (nothing written) otherwise, or
-// where trilinearQuadCube would for either quad.
-bool trilinearQuadPairCubeAvx512(const TextureLevel* quad0, const TextureLevel* quad1, const CubeQuadLanes quads[2],
-                                 unsigned lanes, vec4 out[8]);
+// (filter_rgba8_pair.cpp). Returns the quads written, bit q for quad q: a quad is left
+// (nothing of it written) where trilinearQuadCube would refuse it (a footprint across its
+// face's edge); both are left where a coordinate is out of range, or without AVX-512.
+unsigned trilinearQuadPairCubeAvx512(const TextureLevel* quad0, const TextureLevel* quad1,
+                                     const CubeQuadLanes quads[2], unsigned lanes, vec4 out[8]);
 
-inline bool trilinearQuadPairCube(const TextureLevel* quad0, const TextureLevel* quad1, const CubeQuadLanes quads[2],
-                                  unsigned lanes, vec4 out[8]) {
+inline unsigned trilinearQuadPairCube(const TextureLevel* quad0, const TextureLevel* quad1,
+                                      const CubeQuadLanes quads[2], unsigned lanes, vec4 out[8]) {
 #if defined(__x86_64__)
   if (simd::active() == simd::Level::AVX512) return trilinearQuadPairCubeAvx512(quad0, quad1, quads, lanes, out);
 #endif
-  return false;
+  return 0;
 }
 
 // GL_LINEAR on one level of a cube map for two quads' lanes whose footprints all lie inside

@@ -552,8 +552,8 @@ TEXEL_AVX512 bool nearestQuadBatchWrapAvx512(const LevelRgba8* levels, Wrap s, W
   return nearestBatch<false>(levels, s, t, c, count, lanes, out);
 }
 
-TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const TextureLevel* quad0, const TextureLevel* quad1,
-                                              const CubeQuadLanes quads[2], unsigned lanes, vec4 out[8]) {
+TEXEL_AVX512 unsigned trilinearQuadPairCubeAvx512(const TextureLevel* quad0, const TextureLevel* quad1,
+                                                  const CubeQuadLanes quads[2], unsigned lanes, vec4 out[8]) {
   const CubeLevelRgba8 levels[4] = {{quad0[0].texels.data(), quad0[0].width},
                                     {quad0[1].texels.data(), quad0[1].width},
                                     {quad1[0].texels.data(), quad1[0].width},
@@ -564,8 +564,8 @@ TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const TextureLevel* quad0, const T
   const __m512 half = _mm512_set1_ps(0.5f);
   const __m512 x = _mm512_sub_ps(_mm512_mul_ps(s16, _mm512_cvtepi32_ps(n)), half);
   const __m512 y = _mm512_sub_ps(_mm512_mul_ps(t16, _mm512_cvtepi32_ps(n)), half);
-  const unsigned running = runningLanes(lanes);
-  if (!inRange(x, y, running, 1073741824.0f)) return false;
+  unsigned running = runningLanes(lanes);
+  if (!inRange(x, y, running, 1073741824.0f)) return 0;
   __m512i i0, j0;
   __m512 a, b;
   floorAndFraction(x, i0, a);
@@ -575,7 +575,14 @@ TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const TextureLevel* quad0, const T
   const unsigned outside = _mm512_cmpgt_epi32_mask(origin, i0) | _mm512_cmpgt_epi32_mask(origin, j0) |
                            _mm512_cmpgt_epi32_mask(_mm512_add_epi32(i0, ones), last) |
                            _mm512_cmpgt_epi32_mask(_mm512_add_epi32(j0, ones), last);
-  if (outside & running) return false;
+  // A quad with a footprint across its face's edge (bits 0-7: quad 0's lanes on both levels,
+  // 8-15 quad 1's) is left to the caller; the other is filtered alone.
+  const unsigned taken = ((outside & running & 0xffu) ? 0u : 1u) | ((outside & running & 0xff00u) ? 0u : 2u);
+  if (taken != 3u) {
+    lanes &= (taken & 1u ? 0x0fu : 0u) | (taken & 2u ? 0xf0u : 0u);
+    if (lanes == 0) return taken;
+    running = runningLanes(lanes);
+  }
   // Texel (i, j) of a face is texel (face n + j) n + i of the level; inside the face, (i0, j)
   // and (i0 + 1, j) are neighbours in memory. Lanes that do not run read texels 0 and 1.
   const __m512i faces = _mm512_castps_si512(perLevelPair(reinterpret_cast<const float*>(quads[0].face),
@@ -595,7 +602,7 @@ TEXEL_AVX512 bool trilinearQuadPairCubeAvx512(const TextureLevel* quad0, const T
   const __m512 upperHigh =
       _mm512_permutexvar_ps(_mm512_setr_epi32(2, 2, 2, 2, 3, 3, 3, 3, 6, 6, 6, 6, 7, 7, 7, 7), w);
   filterAndStore(t00, t10, t01, t11, a, b, upperLow, upperHigh, lanes, out);
-  return true;
+  return taken;
 }
 
 #undef TEXEL_AVX512
@@ -615,8 +622,9 @@ bool bilinearQuadBatchRedAvx512(LevelRgba8, const vec2*, int, unsigned, float*) 
 bool bilinearQuadBatchRedWrapAvx512(LevelRgba8, Wrap, Wrap, const vec2*, int, unsigned, float*) { return false; }
 bool nearestQuadBatchAvx512(const LevelRgba8*, const vec2*, int, unsigned, vec4*) { return false; }
 bool nearestQuadBatchWrapAvx512(const LevelRgba8*, Wrap, Wrap, const vec2*, int, unsigned, vec4*) { return false; }
-bool trilinearQuadPairCubeAvx512(const TextureLevel*, const TextureLevel*, const CubeQuadLanes*, unsigned, vec4*) {
-  return false;
+unsigned trilinearQuadPairCubeAvx512(const TextureLevel*, const TextureLevel*, const CubeQuadLanes*, unsigned,
+                                     vec4*) {
+  return 0;
 }
 
 #endif

@@ -1145,7 +1145,7 @@ CubeQuadFaces cubeQuadFaces(const TextureCube& tex, const Vec3x4& r, bool withLa
 #define TEXEL_AVX2 __attribute__((target("avx2")))
 // cubePairFacesAvx2's lane operations, as Lanes4's (quad_lanes.hpp) on eight lanes.
 [[gnu::always_inline]] TEXEL_AVX2 inline __m256 select8(__m256 m, __m256 a, __m256 b) {
-  return _mm256_or_ps(_mm256_and_ps(m, a), _mm256_andnot_ps(m, b));
+  return _mm256_blendv_ps(b, a, m);  // m's lanes all ones or all zeros (comparisons): and/andnot/or's bits
 }
 [[gnu::always_inline]] TEXEL_AVX2 inline __m256 abs8(__m256 v) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), v); }
 [[gnu::always_inline]] TEXEL_AVX2 inline __m256 ge8(__m256 a, __m256 b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
@@ -1186,7 +1186,10 @@ struct CubeAxes8 {
 // cubeQuadFaces of two quads at once, quad q in the 128-bit half q of each 256-bit register:
 // operation for operation the same (AVX2 has no multiply-add, so the same bits), half the
 // instructions. f[q] is what cubeQuadFaces(tex, r[q], withLambda) gives.
-TEXEL_AVX2 void cubePairFacesAvx2(const TextureCube& tex, const Vec3x4 r[2], bool withLambda, CubeQuadFaces f[2]) {
+// Returns rho^2 of the eight lanes as stored in f (for pairBlendedLevelsAvx2 to go on without
+// reloading them).
+[[gnu::always_inline]] TEXEL_AVX2 inline __m256 cubePairFacesAvx2Inline(const TextureCube& tex, const Vec3x4 r[2],
+                                                                        bool withLambda, CubeQuadFaces f[2]) {
   const __m256 rx = _mm256_set_m128(r[1].x.v, r[0].x.v), ry = _mm256_set_m128(r[1].y.v, r[0].y.v),
                rz = _mm256_set_m128(r[1].z.v, r[0].z.v);
   const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f), half = _mm256_set1_ps(0.5f);
@@ -1210,7 +1213,7 @@ TEXEL_AVX2 void cubePairFacesAvx2(const TextureCube& tex, const Vec3x4 r[2], boo
   _mm_storeu_si128(reinterpret_cast<__m128i*>(f[1].face), _mm256_extracti128_si256(faces, 1));
   if (!withLambda) {
     storeHalves(zero, f[0].rho2, f[1].rho2);
-    return;
+    return zero;
   }
   // cubeLambda's rho^2 from each quad's derivatives dPdx = r1 - r0, dPdy = r0 - r2
   const __m256 scale = _mm256_mul_ps(_mm256_mul_ps(inv, inv), _mm256_set1_ps(0.5f * float(tex.size(tex.baseLevel()))));
@@ -1228,7 +1231,12 @@ TEXEL_AVX2 void cubePairFacesAvx2(const TextureCube& tex, const Vec3x4 r[2], boo
     length[k] = _mm256_add_ps(_mm256_mul_ps(u, u), _mm256_mul_ps(v, v));
   }
   // maxOf(dx's, dy's): select(a < b, b, a)
-  storeHalves(select8(_mm256_cmp_ps(length[0], length[1], _CMP_LT_OQ), length[1], length[0]), f[0].rho2, f[1].rho2);
+  const __m256 rho2 = select8(_mm256_cmp_ps(length[0], length[1], _CMP_LT_OQ), length[1], length[0]);
+  storeHalves(rho2, f[0].rho2, f[1].rho2);
+  return rho2;
+}
+TEXEL_AVX2 void cubePairFacesAvx2(const TextureCube& tex, const Vec3x4 r[2], bool withLambda, CubeQuadFaces f[2]) {
+  cubePairFacesAvx2Inline(tex, r, withLambda, f);
 }
 #undef TEXEL_AVX2
 #endif
@@ -1405,12 +1413,13 @@ bool sampleQuadCubeLevel(const TextureCube& tex, const MipChoice& m, const CubeQ
 // sameBlendedLevels of a pair's two quads at once (f[q], bits 4q .. 4q + 3 of `lanes`), quad q
 // in the 128-bit half q of each register: true where it is true for both, with the same
 // level[q] and weight[4q .. 4q + 3], by the same operations (cubeLambdas' too) on eight lanes.
-__attribute__((target("avx2"))) bool pairBlendedLevelsAvx2(const TextureCube& tex, const SamplerState& s,
-                                                            const CubeQuadFaces f[2], float bias, unsigned lanes,
-                                                            int level[2], float weight[8]) {
+// rho2: f's rho^2 of the eight lanes (quad q's in half q).
+[[gnu::always_inline]] __attribute__((target("avx2"))) inline bool pairBlendedLevelsAvx2Inline(
+    const TextureCube& tex, const SamplerState& s, const CubeQuadFaces f[2], __m256 rho2, float bias, unsigned lanes,
+    int level[2], float weight[8]) {
   const unsigned quad0 = lanes & 0xfu, quad1 = (lanes >> 4) & 0xfu;
   if (quad0 == 0 || quad1 == 0 || (f[0].positive & quad0) != quad0 || (f[1].positive & quad1) != quad1) return false;
-  const __m256i bits = _mm256_castps_si256(_mm256_set_m128(_mm_loadu_ps(f[1].rho2), _mm_loadu_ps(f[0].rho2)));
+  const __m256i bits = _mm256_castps_si256(rho2);
   const __m256i biased = _mm256_srli_epi32(bits, 23);  // the sign bit too: negative rho^2 is >= 256
   const __m256i normal = _mm256_and_si256(_mm256_cmpgt_epi32(biased, _mm256_setzero_si256()),
                                           _mm256_cmpgt_epi32(_mm256_set1_epi32(255), biased));
@@ -1447,20 +1456,50 @@ __attribute__((target("avx2"))) bool pairBlendedLevelsAvx2(const TextureCube& te
   level[1] = tex.baseLevel() + guess1;
   return true;
 }
+__attribute__((target("avx2"))) bool pairBlendedLevelsAvx2(const TextureCube& tex, const SamplerState& s,
+                                                            const CubeQuadFaces f[2], float bias, unsigned lanes,
+                                                            int level[2], float weight[8]) {
+  const __m256 rho2 = _mm256_set_m128(_mm_loadu_ps(f[1].rho2), _mm_loadu_ps(f[0].rho2));
+  return pairBlendedLevelsAvx2Inline(tex, s, f, rho2, bias, lanes, level, weight);
+}
+// cubePairFacesAvx2 and then pairBlendedLevelsAvx2 in one function, rho^2 kept in its register.
+__attribute__((target("avx2"))) bool cubePairBlendedAvx2(const TextureCube& tex, const SamplerState& s,
+                                                          const Vec3x4 r[2], float bias, unsigned lanes,
+                                                          CubeQuadFaces f[2], int level[2], float weight[8]) {
+  const __m256 rho2 = cubePairFacesAvx2Inline(tex, r, true, f);
+  return pairBlendedLevelsAvx2Inline(tex, s, f, rho2, bias, lanes, level, weight);
+}
 #endif
 
 // sameBlendedLevels of both quads of a pair (lanes: bits 4q .. 4q + 3 for quad q), eight
 // lanes at once where the CPU has AVX2.
+// Whether pairBlendedLevels can hold for the sampler: a filter that blends two levels, and
+// lambda as llvmpipe's.
+bool blendsPairLevels(const SamplerState& s) {
+  return (s.minFilter == MinFilter::LinearMipmapLinear || s.minFilter == MinFilter::NearestMipmapLinear) &&
+         s.lodLog2 == LodLog2::Llvmpipe && s.minLod <= s.maxLod;
+}
+
 bool pairBlendedLevels(const TextureCube& tex, const SamplerState& s, const CubeQuadFaces f[2], float bias,
                        unsigned lanes, int level[2], float weight[8]) {
-  if ((s.minFilter != MinFilter::LinearMipmapLinear && s.minFilter != MinFilter::NearestMipmapLinear) ||
-      s.lodLog2 != LodLog2::Llvmpipe || !(s.minLod <= s.maxLod))
-    return false;
+  if (!blendsPairLevels(s)) return false;
 #if defined(__x86_64__)
   if (simd::active() != simd::Level::Scalar) return pairBlendedLevelsAvx2(tex, s, f, bias, lanes, level, weight);
 #endif
   return sameBlendedLevels(tex, s, f[0], bias, lanes & 0xfu, level[0], weight) &&
          sameBlendedLevels(tex, s, f[1], bias, (lanes >> 4) & 0xfu, level[1], weight + 4);
+}
+
+// cubePairFaces (with rho^2) into f, then whether GL_LINEAR_MIPMAP_LINEAR's pairBlendedLevels
+// holds: in one AVX2 function where the CPU has AVX2.
+bool cubePairBlended(const TextureCube& tex, const SamplerState& s, const Vec3x4 r[2], float bias, unsigned lanes,
+                     CubeQuadFaces f[2], int level[2], float weight[8]) {
+#if defined(__x86_64__)
+  if (simd::active() != simd::Level::Scalar && blendsPairLevels(s))
+    return cubePairBlendedAvx2(tex, s, r, bias, lanes, f, level, weight);
+#endif
+  cubePairFaces(tex, r, true, f);
+  return pairBlendedLevels(tex, s, f, bias, lanes, level, weight);
 }
 
 // GL_NEAREST_MIPMAP_LINEAR for a quad's lanes that all blend levels[0] and levels[1]
@@ -1615,16 +1654,18 @@ void sampleQuadPairCube(const TextureCube& tex, const SamplerState& s, const Vec
     return;
   }
   CubeQuadFaces faces[2];
-  cubePairFaces(tex, r, !lambdaFree(s), faces);
   const unsigned quadLanes[2] = {lanes & 0xfu, (lanes >> 4) & 0xfu};
   int level[2];
   float weight[8];
-  if (s.minFilter == MinFilter::LinearMipmapLinear && pairBlendedLevels(tex, s, faces, bias, lanes, level, weight)) {
+  const bool trilinear = s.minFilter == MinFilter::LinearMipmapLinear;  // never lambda-free
+  if (!trilinear) cubePairFaces(tex, r, !lambdaFree(s), faces);
+  if (trilinear && cubePairBlended(tex, s, r, bias, lanes, faces, level, weight)) {
     const filter::CubeQuadLanes quads[2] = {{faces[0].face, faces[0].s, faces[0].t, weight},
                                             {faces[1].face, faces[1].s, faces[1].t, weight + 4}};
-    if (filter::trilinearQuadPairCube(&tex.levelInUse(level[0]), &tex.levelInUse(level[1]), quads, lanes, out)) return;
-    for (int q = 0; q < 2; ++q)
-      if (quadLanes[q]) sampleQuadCubeFaces(tex, s, faces[q], bias, quadLanes[q], out + 4 * q);
+    const unsigned written =
+        filter::trilinearQuadPairCube(&tex.levelInUse(level[0]), &tex.levelInUse(level[1]), quads, lanes, out);
+    for (int q = 0; q < 2; ++q)  // a quad across a face's edge, or both without the kernel
+      if (quadLanes[q] && !(written & (1u << q))) sampleQuadCubeFaces(tex, s, faces[q], bias, quadLanes[q], out + 4 * q);
     return;
   }
   // Each quad on one level alone (sameSingleLevel): both quads' GL_LINEAR footprints, or both

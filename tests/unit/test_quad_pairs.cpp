@@ -399,6 +399,30 @@ TEST(QuadPairs, CubeMapPairsAreTwoQuadsOnEverySimdLevel) {
   EXPECT_EQ(failures, 0);
 }
 
+// A trilinear pair whose second quad's footprint crosses the edge of +Z towards +X on the
+// upper level while the first lies well inside +Z: the pair kernel filters the first alone
+// and leaves the second to the per-footprint path. Each as textureQuad gives it, all lanes
+// running and some idle, on every SIMD level.
+TEST(QuadPairs, CubeMapPairWithOneQuadAcrossAnEdgeIsTwoQuads) {
+  const TextureCube cube = noiseCube(64, 11);
+  SamplerState s;  // GL_LINEAR_MIPMAP_LINEAR
+  s.cubeMapSeamless = true;
+  int failures = 0;
+  for (float x : {0.95f, 0.97f, 0.98f, 0.99f, 0.995f}) {
+    for (float step : {0.03f, 0.05f, 0.08f}) {  // lambda about 0.3 to 1.3: levels 0 and 1, or 1 and 2
+      vec3 r[8];
+      const vec3 centre[2] = {vec3(0.2f, 0.1f, 1.0f), vec3(x, 0.1f, 1.0f)};
+      const vec3 dx(step, 0.0f, 0.0f), dy(0.0f, step, 0.0f);
+      for (int q = 0; q < 2; ++q) {
+        const vec3 o = centre[q];
+        r[4 * q] = o, r[4 * q + 1] = o + dx, r[4 * q + 2] = o - dy, r[4 * q + 3] = o + dx - dy;
+      }
+      for (unsigned lanes : {0xffu, 0x7fu, 0xf7u, 0x0fu, 0xf0u}) checkCubePair(cube, s, r, lanes, 0.0f, failures);
+    }
+  }
+  EXPECT_EQ(failures, 0);
+}
+
 // --- 2. the rasterizer ---------------------------------------------------------------------
 // A textured, shaded shader in all four forms, gl_FragCoord and gl_FrontFacing included (the
 // scene's triangles face both ways; a pair's quads may be of different triangles). It counts

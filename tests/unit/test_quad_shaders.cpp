@@ -319,14 +319,22 @@ TEST(QuadShaders, ReflectionMapMatchesItsPerLaneForm) {
   u.projection = scene.projection;
   u.invViewRotation = glm::transpose(mat3(u.view));
   u.environment = &cube;
-  for (bool seamless : {true, false}) {
-    for (const SamplerState& s : samplers()) {
-      u.sampler = s;
-      u.sampler.cubeMapSeamless = seamless;
-      EXPECT_EQ(differing(scene.draw<shaders::ReflectionMap>(u, CullFace::None, &va, 1),
-                          scene.draw<PerLane<shaders::ReflectionMap>>(u, CullFace::None, &va, 1)),
-                0u)
-          << "seamless " << seamless << ", wrap " << int(s.wrapS) << ", min filter " << int(s.minFilter);
+  // On every SIMD level: the pair form's R on eight AVX2 lanes (reflection_pair.hpp) or on each
+  // quad's four, and the cube map's kernels, which take a pair's quad inside its face where
+  // the other's footprint crosses an edge (the 16-texel faces have many such).
+  LevelGuard guard;
+  for (simd::Level level : simdLevels()) {
+    simd::setLevel(level);
+    for (bool seamless : {true, false}) {
+      for (const SamplerState& s : samplers()) {
+        u.sampler = s;
+        u.sampler.cubeMapSeamless = seamless;
+        EXPECT_EQ(differing(scene.draw<shaders::ReflectionMap>(u, CullFace::None, &va, 1),
+                            scene.draw<PerLane<shaders::ReflectionMap>>(u, CullFace::None, &va, 1)),
+                  0u)
+            << simd::name(level) << ", seamless " << seamless << ", wrap " << int(s.wrapS) << ", min filter "
+            << int(s.minFilter);
+      }
     }
   }
 }
