@@ -307,9 +307,11 @@ struct CubeQuadLanes {
 // on the cube map's consecutive levels quadQ[0] (lower) and quadQ[1] (upper), read where the
 // texture keeps them, as trilinearQuadPair's. out[4q + k] is exactly what
 // trilinearQuadCube gives that lane, all sixteen footprints in 512-bit registers
-// (filter_rgba8_pair.cpp). Returns the quads written, bit q for quad q: a quad is left
-// (nothing of it written) where trilinearQuadCube would refuse it (a footprint across its
-// face's edge); both are left where a coordinate is out of range, or without AVX-512.
+// (filter_rgba8_pair.cpp). Returns the quads written, bit q for quad q, with
+// kCubePairKernelRan where the kernel ran (AVX-512): then a quad not written (nothing of it)
+// is one that trilinearQuadCube refuses too (a footprint across its face's edge, or a
+// coordinate out of range). Without AVX-512, 0: nothing written.
+inline constexpr unsigned kCubePairKernelRan = 4u;
 unsigned trilinearQuadPairCubeAvx512(const TextureLevel* quad0, const TextureLevel* quad1,
                                      const CubeQuadLanes quads[2], unsigned lanes, vec4 out[8]);
 

@@ -199,13 +199,15 @@ inline unsigned runningLanes(unsigned lanes) {
                           a);
 }
 
-// |x|, |y| < limit (false for NaN) on every lane in `running`: floorToInt's range, 2^30, or
-// the remainders', kRemainderRange.
-[[gnu::always_inline]] TEXEL_AVX512 inline bool inRange(__m512 x, __m512 y, unsigned running, float limit) {
+// The lanes where |x|, |y| < limit (false for NaN): floorToInt's range, 2^30, or the
+// remainders', kRemainderRange.
+[[gnu::always_inline]] TEXEL_AVX512 inline unsigned rangeLanes(__m512 x, __m512 y, float limit) {
   const __m512 range = _mm512_set1_ps(limit);
-  const unsigned inside = _mm512_cmp_ps_mask(_mm512_abs_ps(x), range, _CMP_LT_OQ) &
-                          _mm512_cmp_ps_mask(_mm512_abs_ps(y), range, _CMP_LT_OQ);
-  return (inside & running) == running;
+  return _mm512_cmp_ps_mask(_mm512_abs_ps(x), range, _CMP_LT_OQ) & _mm512_cmp_ps_mask(_mm512_abs_ps(y), range, _CMP_LT_OQ);
+}
+// rangeLanes holds on every lane in `running`.
+[[gnu::always_inline]] TEXEL_AVX512 inline bool inRange(__m512 x, __m512 y, unsigned running, float limit) {
+  return (rangeLanes(x, y, limit) & running) == running;
 }
 
 // One axis of the sixteen lanes, each on its own level: table 8.20's wrap in `mode` (every
@@ -565,7 +567,7 @@ TEXEL_AVX512 unsigned trilinearQuadPairCubeAvx512(const TextureLevel* quad0, con
   const __m512 x = _mm512_sub_ps(_mm512_mul_ps(s16, _mm512_cvtepi32_ps(n)), half);
   const __m512 y = _mm512_sub_ps(_mm512_mul_ps(t16, _mm512_cvtepi32_ps(n)), half);
   unsigned running = runningLanes(lanes);
-  if (!inRange(x, y, running, 1073741824.0f)) return 0;
+  const unsigned inRangeLanes = rangeLanes(x, y, 1073741824.0f);
   __m512i i0, j0;
   __m512 a, b;
   floorAndFraction(x, i0, a);
@@ -575,12 +577,14 @@ TEXEL_AVX512 unsigned trilinearQuadPairCubeAvx512(const TextureLevel* quad0, con
   const unsigned outside = _mm512_cmpgt_epi32_mask(origin, i0) | _mm512_cmpgt_epi32_mask(origin, j0) |
                            _mm512_cmpgt_epi32_mask(_mm512_add_epi32(i0, ones), last) |
                            _mm512_cmpgt_epi32_mask(_mm512_add_epi32(j0, ones), last);
-  // A quad with a footprint across its face's edge (bits 0-7: quad 0's lanes on both levels,
-  // 8-15 quad 1's) is left to the caller; the other is filtered alone.
-  const unsigned taken = ((outside & running & 0xffu) ? 0u : 1u) | ((outside & running & 0xff00u) ? 0u : 2u);
+  // A quad with a footprint across its face's edge or a coordinate out of floorToInt's range
+  // (bits 0-7: quad 0's lanes on both levels, 8-15 quad 1's) is left to the caller; the other
+  // is filtered alone.
+  const unsigned refused = (outside | ~inRangeLanes) & running;
+  const unsigned taken = (refused & 0xffu ? 0u : 1u) | (refused & 0xff00u ? 0u : 2u);
   if (taken != 3u) {
     lanes &= (taken & 1u ? 0x0fu : 0u) | (taken & 2u ? 0xf0u : 0u);
-    if (lanes == 0) return taken;
+    if (lanes == 0) return kCubePairKernelRan | taken;
     running = runningLanes(lanes);
   }
   // Texel (i, j) of a face is texel (face n + j) n + i of the level; inside the face, (i0, j)
@@ -602,7 +606,7 @@ TEXEL_AVX512 unsigned trilinearQuadPairCubeAvx512(const TextureLevel* quad0, con
   const __m512 upperHigh =
       _mm512_permutexvar_ps(_mm512_setr_epi32(2, 2, 2, 2, 3, 3, 3, 3, 6, 6, 6, 6, 7, 7, 7, 7), w);
   filterAndStore(t00, t10, t01, t11, a, b, upperLow, upperHigh, lanes, out);
-  return taken;
+  return kCubePairKernelRan | taken;
 }
 
 #undef TEXEL_AVX512

@@ -1664,8 +1664,15 @@ void sampleQuadPairCube(const TextureCube& tex, const SamplerState& s, const Vec
                                             {faces[1].face, faces[1].s, faces[1].t, weight + 4}};
     const unsigned written =
         filter::trilinearQuadPairCube(&tex.levelInUse(level[0]), &tex.levelInUse(level[1]), quads, lanes, out);
-    for (int q = 0; q < 2; ++q)  // a quad across a face's edge, or both without the kernel
-      if (quadLanes[q] && !(written & (1u << q))) sampleQuadCubeFaces(tex, s, faces[q], bias, quadLanes[q], out + 4 * q);
+    for (int q = 0; q < 2; ++q) {
+      if (!quadLanes[q] || (written & (1u << q))) continue;
+      // A quad the kernel refused (across a face's edge) is one trilinearQuadCube refuses
+      // too: lane by lane at once, as sampleQuadCubeFaces would after it.
+      if (written & filter::kCubePairKernelRan)
+        sampleQuadCubeLaneByLane(tex, s, faces[q], bias, quadLanes[q], out + 4 * q);
+      else
+        sampleQuadCubeFaces(tex, s, faces[q], bias, quadLanes[q], out + 4 * q);
+    }
     return;
   }
   // Each quad on one level alone (sameSingleLevel): both quads' GL_LINEAR footprints, or both
