@@ -91,7 +91,6 @@ add_library(texel
   src/scene/scene_render.cpp
   src/scene/skybox.cpp
   src/shading/blinn_bump_pair.cpp
-  src/shading/reflection_pair.cpp
   src/shading/environment_map.cpp
   src/scene/edge_lines.cpp
   src/scene/particles.cpp
@@ -113,7 +112,7 @@ add_custom_command(
 add_library(texel::texel ALIAS texel)
 # The SIMD kernels give the scalar path's bits only if no multiply-add is fused (simd.hpp).
 set_source_files_properties(src/texture/filter_rgba8.cpp src/texture/filter_rgba8_pair.cpp src/pipeline/depth_pass.cpp
-                            src/shading/blinn_bump_pair.cpp src/shading/reflection_pair.cpp PROPERTIES COMPILE_OPTIONS
+                            src/shading/blinn_bump_pair.cpp PROPERTIES COMPILE_OPTIONS
                             -ffp-contract=off)
 target_include_directories(texel PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

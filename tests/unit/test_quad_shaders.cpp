@@ -319,9 +319,9 @@ TEST(QuadShaders, ReflectionMapMatchesItsPerLaneForm) {
   u.projection = scene.projection;
   u.invViewRotation = glm::transpose(mat3(u.view));
   u.environment = &cube;
-  // On every SIMD level: the pair form's R on eight AVX2 lanes (reflection_pair.hpp) or on each
-  // quad's four, and the cube map's kernels, which take a pair's quad inside its face where
-  // the other's footprint crosses an edge (the 16-texel faces have many such).
+  // On every SIMD level, each with its cube-map kernels: the AVX-512 pair kernel takes a pair's
+  // quad inside its face where the other's footprint crosses an edge (the 16-texel faces have
+  // many such).
   LevelGuard guard;
   for (simd::Level level : simdLevels()) {
     simd::setLevel(level);

@@ -3,12 +3,9 @@
 // turned back into world space for the lookup (the cube map is defined in world space).
 #pragma once
 
-#include <cstddef>
-
 #include "texel/pipeline/fragment.hpp"
 #include "texel/pipeline/lane_vec.hpp"
 #include "texel/pipeline/vertex_array.hpp"
-#include "texel/shading/reflection_pair.hpp"
 #include "texel/texture/sample.hpp"
 
 namespace texel::shaders {
@@ -49,16 +46,8 @@ struct ReflectionMap {
     textureQuad(*u.environment, u.sampler, reflected(u, q), 0.0f, color, q.lanes);
     q.forEachLane([&](int l) { color[l] = vec4(vec3(color[l]), 1.0f); });
   }
-  // The pair form: both quads' R on eight AVX2 lanes (reflection_pair.hpp), else each quad's.
   static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 color[8]) {
-    Vec3x4 r[2];
-    const float* const varyings[2] = {reinterpret_cast<const float*>(p.quad[0].varyingLanes),
-                                      reinterpret_cast<const float*>(p.quad[1].varyingLanes)};
-    if (!reflectedPair(varyings, int(offsetof(Varyings, posEye) / sizeof(float)),
-                       int(offsetof(Varyings, normalEye) / sizeof(float)), u.invViewRotation, r)) {
-      r[0] = reflected(u, p.quad[0]);
-      r[1] = reflected(u, p.quad[1]);
-    }
+    const Vec3x4 r[2] = {reflected(u, p.quad[0]), reflected(u, p.quad[1])};
     textureQuadPair(*u.environment, u.sampler, r, 0.0f, color, p.lanes());
     p.forEachLane([&](int l) { color[l] = vec4(vec3(color[l]), 1.0f); });
   }
