@@ -1186,8 +1186,7 @@ struct CubeAxes8 {
 // cubeQuadFaces of two quads at once, quad q in the 128-bit half q of each 256-bit register:
 // operation for operation the same (AVX2 has no multiply-add, so the same bits), half the
 // instructions. f[q] is what cubeQuadFaces(tex, r[q], withLambda) gives.
-// Returns rho^2 of the eight lanes as stored in f (for pairBlendedLevelsAvx2 to go on without
-// reloading them).
+// Returns rho^2 of the eight lanes as it stores them in f, for pairBlendedLevelsAvx2.
 [[gnu::always_inline]] TEXEL_AVX2 inline __m256 cubePairFacesAvx2Inline(const TextureCube& tex, const Vec3x4 r[2],
                                                                         bool withLambda, CubeQuadFaces f[2]) {
   const __m256 rx = _mm256_set_m128(r[1].x.v, r[0].x.v), ry = _mm256_set_m128(r[1].y.v, r[0].y.v),
@@ -1413,8 +1412,8 @@ bool sampleQuadCubeLevel(const TextureCube& tex, const MipChoice& m, const CubeQ
 // sameBlendedLevels of a pair's two quads at once (f[q], bits 4q .. 4q + 3 of `lanes`), quad q
 // in the 128-bit half q of each register: true where it is true for both, with the same
 // level[q] and weight[4q .. 4q + 3], by the same operations (cubeLambdas' too) on eight lanes.
-// rho2: f's rho^2 of the eight lanes (quad q's in half q).
-[[gnu::always_inline]] __attribute__((target("avx2"))) inline bool pairBlendedLevelsAvx2Inline(
+// rho2: f's rho^2 of the eight lanes (quad q's in half q), as cubePairFacesAvx2 stored them.
+[[gnu::always_inline]] __attribute__((target("avx2"))) inline bool pairBlendedLevelsAvx2(
     const TextureCube& tex, const SamplerState& s, const CubeQuadFaces f[2], __m256 rho2, float bias, unsigned lanes,
     int level[2], float weight[8]) {
   const unsigned quad0 = lanes & 0xfu, quad1 = (lanes >> 4) & 0xfu;
@@ -1456,50 +1455,30 @@ bool sampleQuadCubeLevel(const TextureCube& tex, const MipChoice& m, const CubeQ
   level[1] = tex.baseLevel() + guess1;
   return true;
 }
-__attribute__((target("avx2"))) bool pairBlendedLevelsAvx2(const TextureCube& tex, const SamplerState& s,
-                                                            const CubeQuadFaces f[2], float bias, unsigned lanes,
-                                                            int level[2], float weight[8]) {
-  const __m256 rho2 = _mm256_set_m128(_mm_loadu_ps(f[1].rho2), _mm_loadu_ps(f[0].rho2));
-  return pairBlendedLevelsAvx2Inline(tex, s, f, rho2, bias, lanes, level, weight);
-}
-// cubePairFacesAvx2 and then pairBlendedLevelsAvx2 in one function, rho^2 kept in its register.
+// cubePairFacesAvx2 and then pairBlendedLevelsAvx2 in one function, rho^2 kept in its register
+// (stored by the one and reloaded by the other, and two calls, it was 1.3 % of `envmap`).
 __attribute__((target("avx2"))) bool cubePairBlendedAvx2(const TextureCube& tex, const SamplerState& s,
                                                           const Vec3x4 r[2], float bias, unsigned lanes,
                                                           CubeQuadFaces f[2], int level[2], float weight[8]) {
   const __m256 rho2 = cubePairFacesAvx2Inline(tex, r, true, f);
-  return pairBlendedLevelsAvx2Inline(tex, s, f, rho2, bias, lanes, level, weight);
+  return pairBlendedLevelsAvx2(tex, s, f, rho2, bias, lanes, level, weight);
 }
 #endif
 
-// sameBlendedLevels of both quads of a pair (lanes: bits 4q .. 4q + 3 for quad q), eight
-// lanes at once where the CPU has AVX2.
-// Whether pairBlendedLevels can hold for the sampler: a filter that blends two levels, and
-// lambda as llvmpipe's.
-bool blendsPairLevels(const SamplerState& s) {
-  return (s.minFilter == MinFilter::LinearMipmapLinear || s.minFilter == MinFilter::NearestMipmapLinear) &&
-         s.lodLog2 == LodLog2::Llvmpipe && s.minLod <= s.maxLod;
-}
-
-bool pairBlendedLevels(const TextureCube& tex, const SamplerState& s, const CubeQuadFaces f[2], float bias,
-                       unsigned lanes, int level[2], float weight[8]) {
-  if (!blendsPairLevels(s)) return false;
-#if defined(__x86_64__)
-  if (simd::active() != simd::Level::Scalar) return pairBlendedLevelsAvx2(tex, s, f, bias, lanes, level, weight);
-#endif
-  return sameBlendedLevels(tex, s, f[0], bias, lanes & 0xfu, level[0], weight) &&
-         sameBlendedLevels(tex, s, f[1], bias, (lanes >> 4) & 0xfu, level[1], weight + 4);
-}
-
-// cubePairFaces (with rho^2) into f, then whether GL_LINEAR_MIPMAP_LINEAR's pairBlendedLevels
-// holds: in one AVX2 function where the CPU has AVX2.
+// A pair's faces with rho^2 (cubePairFaces) into f, then sameBlendedLevels of both quads
+// (lanes: bits 4q .. 4q + 3 for quad q): true where it holds for both, with their level[q]
+// and weight[4q .. 4q + 3]. On eight lanes in one function where the CPU has AVX2.
 bool cubePairBlended(const TextureCube& tex, const SamplerState& s, const Vec3x4 r[2], float bias, unsigned lanes,
                      CubeQuadFaces f[2], int level[2], float weight[8]) {
+  const bool blends = (s.minFilter == MinFilter::LinearMipmapLinear || s.minFilter == MinFilter::NearestMipmapLinear) &&
+                      s.lodLog2 == LodLog2::Llvmpipe && s.minLod <= s.maxLod;
 #if defined(__x86_64__)
-  if (simd::active() != simd::Level::Scalar && blendsPairLevels(s))
+  if (blends && simd::active() != simd::Level::Scalar)
     return cubePairBlendedAvx2(tex, s, r, bias, lanes, f, level, weight);
 #endif
   cubePairFaces(tex, r, true, f);
-  return pairBlendedLevels(tex, s, f, bias, lanes, level, weight);
+  return blends && sameBlendedLevels(tex, s, f[0], bias, lanes & 0xfu, level[0], weight) &&
+         sameBlendedLevels(tex, s, f[1], bias, (lanes >> 4) & 0xfu, level[1], weight + 4);
 }
 
 // GL_NEAREST_MIPMAP_LINEAR for a quad's lanes that all blend levels[0] and levels[1]
