@@ -203,7 +203,8 @@ inline unsigned runningLanes(unsigned lanes) {
 // remainders', kRemainderRange.
 [[gnu::always_inline]] TEXEL_AVX512 inline unsigned rangeLanes(__m512 x, __m512 y, float limit) {
   const __m512 range = _mm512_set1_ps(limit);
-  return _mm512_cmp_ps_mask(_mm512_abs_ps(x), range, _CMP_LT_OQ) & _mm512_cmp_ps_mask(_mm512_abs_ps(y), range, _CMP_LT_OQ);
+  return _mm512_cmp_ps_mask(_mm512_abs_ps(x), range, _CMP_LT_OQ) &
+         _mm512_cmp_ps_mask(_mm512_abs_ps(y), range, _CMP_LT_OQ);
 }
 // rangeLanes holds on every lane in `running`.
 [[gnu::always_inline]] TEXEL_AVX512 inline bool inRange(__m512 x, __m512 y, unsigned running, float limit) {
