@@ -1456,7 +1456,7 @@ bool sampleQuadCubeLevel(const TextureCube& tex, const MipChoice& m, const CubeQ
   return true;
 }
 // cubePairFacesAvx2 and then pairBlendedLevelsAvx2 in one function, rho^2 kept in its register
-// (stored by the one and reloaded by the other, and two calls, it was 1.3 % of `envmap`).
+// (as two calls, rho^2 stored by the one and reloaded by the other, `envmap` took 1.3 % longer).
 __attribute__((target("avx2"))) bool cubePairBlendedAvx2(const TextureCube& tex, const SamplerState& s,
                                                           const Vec3x4 r[2], float bias, unsigned lanes,
                                                           CubeQuadFaces f[2], int level[2], float weight[8]) {
