@@ -522,9 +522,22 @@ bool nearestBlendedQuads(const Texture& tex, const SamplerState& s, const MipCho
 // eq. 8.13 blends it with itself in float as the kernels do, for the same bits.
 [[gnu::always_inline]] inline void sampleUniformLevels(const Texture& tex, bool blended, float weight,
                                                        unsigned lanes, vec4 out[4]) {
+#if defined(__SSE2__)
+  // decodeRgba8 and the blend on one register, the same operations (a vec4 returned by a call
+  // comes back in two halves, joined through memory: a load that waited for two stores).
+  const __m128i zero = _mm_setzero_si128();
+  const __m128i bytes = _mm_cvtsi32_si128(int(tex.uniformTexel()));
+  const __m128 v = _mm_mul_ps(_mm_cvtepi32_ps(_mm_unpacklo_epi16(_mm_unpacklo_epi8(bytes, zero), zero)),
+                              _mm_set1_ps(1.0f / 255.0f));
+  const __m128 value =
+      blended ? _mm_add_ps(_mm_mul_ps(_mm_set1_ps(1.0f - weight), v), _mm_mul_ps(_mm_set1_ps(weight), v)) : v;
+  for (unsigned running = lanes; running; running &= running - 1)
+    _mm_storeu_ps(&out[std::countr_zero(running)].x, value);
+#else
   const vec4 v = filter::decodeRgba8(tex.uniformTexel());
   const vec4 value = blended ? (1.0f - weight) * v + weight * v : v;
   for (unsigned running = lanes; running; running &= running - 1) out[std::countr_zero(running)] = value;
+#endif
 }
 
 // sampleChosen for the lanes of a quad on an RGBA8 texture: both levels' footprints in one
@@ -886,6 +899,79 @@ template <int Count>
                                                      float bias, unsigned lanes, const QuadLevels m[Count],
                                                      vec4* out);
 
+[[gnu::always_inline]] inline bool trilinearPairAt(const Texture& tex, const filter::QuadWrap& wrap, int la, int lb,
+                                                   const float weight[2], const vec2* c, unsigned lanes, vec4* out);
+
+// sampleQuadBatch2D's most common cases for four quads, their levels chosen on the four SSE
+// lanes of quadLambdas' lambda rather than quad by quad (levelsAt's tests and split side by
+// side, the same bits): a quad that blends two levels below uniformLevels and guessed its level
+// (QuadLevels::guess), indexed by the guess, and a quad on levels of one value
+// (sampleUniformLevels: the horizon of a minified checkerboard). Two such neighbours that
+// blend go to the pair kernel, any other quad as sampleQuadBatchAt would take it. Returns false,
+// having written nothing, where a quad is neither case.
+[[gnu::always_inline]] inline bool trilinearFourGuessed(const Texture& tex, const SamplerState& s, const vec2* c,
+                                                        float bias, unsigned lanes, vec4* out) {
+#if defined(__SSE2__)
+  if (s.lodLog2 == LodLog2::Exact) return false;
+  const __m128 rho2 = quadRho2s<4>(tex, c);
+  const __m128i bits = _mm_castps_si128(rho2);
+  const __m128i normal = _mm_and_si128(_mm_cmpgt_epi32(bits, _mm_set1_epi32(0x007fffff)),
+                                       _mm_cmplt_epi32(bits, _mm_set1_epi32(0x7f800000)));
+  if (_mm_movemask_ps(_mm_castsi128_ps(normal)) != 0xf) return false;
+  // quadLambdas' lambda, operation for operation.
+  const __m128i exponent = _mm_sub_epi32(_mm_srli_epi32(bits, 23), _mm_set1_epi32(127));
+  const __m128 f = _mm_sub_ps(
+      _mm_castsi128_ps(_mm_or_si128(_mm_and_si128(bits, _mm_set1_epi32(0x7fffff)), _mm_set1_epi32(0x3f800000))),
+      _mm_set1_ps(1.0f));
+  __m128 lambda = _mm_mul_ps(_mm_set1_ps(0.5f), _mm_add_ps(_mm_cvtepi32_ps(exponent), f));
+  lambda = _mm_add_ps(_mm_add_ps(lambda, _mm_set1_ps(s.lodBias)), _mm_set1_ps(bias));
+  lambda = _mm_andnot_ps(_mm_cmpunord_ps(lambda, lambda), lambda);  // NaN -> 0
+  lambda = _mm_min_ps(_mm_set1_ps(s.maxLod), _mm_max_ps(_mm_set1_ps(s.minLod), lambda));
+  // levelsAt: base where !(lambda > 0), last where lambda >= last - base, else base +
+  // floor(lambda) (truncation), blended where the fraction lambda - floor(lambda) is not 0.
+  const int base = tex.baseLevel(), last = tex.lastLevel(), uniformFrom = uniformLevels(tex, s);
+  const __m128i whole = _mm_cvttps_epi32(lambda);
+  const __m128 weight = _mm_sub_ps(lambda, _mm_cvtepi32_ps(whole));
+  const int minified = _mm_movemask_ps(_mm_cmpgt_ps(lambda, _mm_setzero_ps()));
+  const int belowLast = _mm_movemask_ps(_mm_cmplt_ps(lambda, _mm_set1_ps(float(last - base))));
+  const int blended = minified & belowLast & _mm_movemask_ps(_mm_cmpneq_ps(weight, _mm_setzero_ps()));
+  // The guess, base + (e >> 1), where it is floor(lambda) and below uniformLevels.
+  const __m128i guess = _mm_add_epi32(_mm_srai_epi32(exponent, 1), _mm_set1_epi32(base));
+  const __m128i split = _mm_add_epi32(whole, _mm_set1_epi32(base));
+  const int guessed = _mm_movemask_ps(_mm_castsi128_ps(_mm_and_si128(
+      _mm_cmpeq_epi32(split, guess), _mm_cmplt_epi32(guess, _mm_set1_epi32(uniformFrom)))));
+  const int kernel = blended & guessed;
+  const int uniform = (minified & belowLast &
+                       _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(split, _mm_set1_epi32(uniformFrom - 1))))) |
+                      (minified & ~belowLast & (last >= uniformFrom ? 0xf : 0)) |
+                      (~minified & (base >= uniformFrom ? 0xf : 0));
+  if (((kernel | uniform) & 0xf) != 0xf) return false;
+  alignas(16) int level[4];
+  alignas(16) float w[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(level), guess);
+  _mm_store_ps(w, weight);
+  const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
+  for (int q = 0; q < 4; q += 2) {
+    if (((kernel >> q) & 3) == 3 &&
+        trilinearPairAt(tex, wrap, level[q], level[q + 1], w + q, c + 4 * q, (lanes >> (4 * q)) & 0xffu, out + 4 * q))
+      continue;
+    for (int r = q; r < q + 2; ++r) {  // one quad on levels of one value, or a pair the kernel refused
+      const unsigned quad = (lanes >> (4 * r)) & 0xfu;
+      if ((uniform >> r) & 1) {
+        sampleUniformLevels(tex, (blended >> r) & 1, w[r], quad, out + 4 * r);
+        continue;
+      }
+      const QuadLevels m{level[r], w[r], true, level[r]};
+      if (!sampleQuadLevels(tex, s, m, c + 4 * r, quad, out + 4 * r))
+        sampleQuad2DGeneral(tex, s, c + 4 * r, bias, quad, out + 4 * r);
+    }
+  }
+  return true;
+#else
+  return false;
+#endif
+}
+
 // Count quads (3 or 4; two are sampleQuadPair2D's) on one texture and sampler, quad q's lanes
 // c[4q .. 4q + 3] and bits 4q .. 4q + 3 of `lanes`, each exactly as sampleQuad2D. In the
 // common case (commonTrilinear): quads 2 p and 2 p + 1 that both blend two levels in the pair
@@ -900,6 +986,9 @@ void sampleQuadBatch2D(const Texture& tex, const SamplerState& s, const vec2* c,
     if (commonIsotropic(tex, s)) return sampleQuadsIsotropic<Count>(tex, s, c, bias, lanes, out);
     for (int q = 0; q < Count; ++q) sampleQuad2DGeneral(tex, s, c + 4 * q, bias, quadLanes(q), out + 4 * q);
     return;
+  }
+  if constexpr (Count == 4) {
+    if (trilinearFourGuessed(tex, s, c, bias, lanes, out)) return;
   }
   QuadLevels m[Count];
   quadLevelsBatch<Count>(tex, s, c, bias, m);
