@@ -902,22 +902,35 @@ template <int Count>
 [[gnu::always_inline]] inline bool trilinearPairAt(const Texture& tex, const filter::QuadWrap& wrap, int la, int lb,
                                                    const float weight[2], const vec2* c, unsigned lanes, vec4* out);
 
-// sampleQuadBatch2D's most common cases for four quads, their levels chosen on the four SSE
-// lanes of quadLambdas' lambda rather than quad by quad (levelsAt's tests and split side by
-// side, the same bits): a quad that blends two levels below uniformLevels and guessed its level
-// (QuadLevels::guess), indexed by the guess, and a quad on levels of one value
-// (sampleUniformLevels: the horizon of a minified checkerboard). Two such neighbours that
-// blend go to the pair kernel, any other quad as sampleQuadBatchAt would take it. Returns false,
-// having written nothing, where a quad is neither case.
-[[gnu::always_inline]] inline bool trilinearFourGuessed(const Texture& tex, const SamplerState& s, const vec2* c,
-                                                        float bias, unsigned lanes, vec4* out) {
 #if defined(__SSE2__)
+// The levels of Count quads (2 or 4), chosen on the four SSE lanes of quadLambdas' lambda
+// rather than quad by quad: levelsAt's tests and split side by side (the same bits). Bit q of
+// `kernel`: quad q blends two levels below uniformLevels and guessed its level
+// (QuadLevels::guess), level[q]; of `uniform`: quad q reads levels of one value
+// (sampleUniformLevels: the horizon of a minified checkerboard), blended or not.
+struct LaneLevels {
+  alignas(16) int level[4];
+  alignas(16) float weight[4];
+  int kernel, uniform, blended;
+  // This quad as sampleQuadLevels takes it (kernel or uniform), or false where it is neither.
+  bool quad(int q, QuadLevels& m) const {
+    m = {level[q], weight[q], ((blended >> q) & 1) != 0, level[q]};
+    return ((kernel | uniform) >> q) & 1;
+  }
+};
+// Returns false where a rho^2 is not a positive normal float or the sampler asks for the exact
+// log2 (quadLambdas' other case).
+template <int Count>
+[[gnu::always_inline]] inline bool laneLevels(const Texture& tex, const SamplerState& s, const vec2* c, float bias,
+                                              LaneLevels& out) {
+  static_assert(Count == 2 || Count == 4);
+  constexpr int kAll = (1 << Count) - 1;
   if (s.lodLog2 == LodLog2::Exact) return false;
-  const __m128 rho2 = quadRho2s<4>(tex, c);
+  const __m128 rho2 = quadRho2s<Count>(tex, c);
   const __m128i bits = _mm_castps_si128(rho2);
   const __m128i normal = _mm_and_si128(_mm_cmpgt_epi32(bits, _mm_set1_epi32(0x007fffff)),
                                        _mm_cmplt_epi32(bits, _mm_set1_epi32(0x7f800000)));
-  if (_mm_movemask_ps(_mm_castsi128_ps(normal)) != 0xf) return false;
+  if ((_mm_movemask_ps(_mm_castsi128_ps(normal)) & kAll) != kAll) return false;
   // quadLambdas' lambda, operation for operation.
   const __m128i exponent = _mm_sub_epi32(_mm_srli_epi32(bits, 23), _mm_set1_epi32(127));
   const __m128 f = _mm_sub_ps(
@@ -934,38 +947,60 @@ template <int Count>
   const __m128 weight = _mm_sub_ps(lambda, _mm_cvtepi32_ps(whole));
   const int minified = _mm_movemask_ps(_mm_cmpgt_ps(lambda, _mm_setzero_ps()));
   const int belowLast = _mm_movemask_ps(_mm_cmplt_ps(lambda, _mm_set1_ps(float(last - base))));
-  const int blended = minified & belowLast & _mm_movemask_ps(_mm_cmpneq_ps(weight, _mm_setzero_ps()));
+  out.blended = minified & belowLast & _mm_movemask_ps(_mm_cmpneq_ps(weight, _mm_setzero_ps()));
   // The guess, base + (e >> 1), where it is floor(lambda) and below uniformLevels.
   const __m128i guess = _mm_add_epi32(_mm_srai_epi32(exponent, 1), _mm_set1_epi32(base));
   const __m128i split = _mm_add_epi32(whole, _mm_set1_epi32(base));
-  const int guessed = _mm_movemask_ps(_mm_castsi128_ps(_mm_and_si128(
-      _mm_cmpeq_epi32(split, guess), _mm_cmplt_epi32(guess, _mm_set1_epi32(uniformFrom)))));
-  const int kernel = blended & guessed;
-  const int uniform = (minified & belowLast &
-                       _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(split, _mm_set1_epi32(uniformFrom - 1))))) |
-                      (minified & ~belowLast & (last >= uniformFrom ? 0xf : 0)) |
-                      (~minified & (base >= uniformFrom ? 0xf : 0));
-  if (((kernel | uniform) & 0xf) != 0xf) return false;
-  alignas(16) int level[4];
-  alignas(16) float w[4];
-  _mm_store_si128(reinterpret_cast<__m128i*>(level), guess);
-  _mm_store_ps(w, weight);
-  const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
-  for (int q = 0; q < 4; q += 2) {
-    if (((kernel >> q) & 3) == 3 &&
-        trilinearPairAt(tex, wrap, level[q], level[q + 1], w + q, c + 4 * q, (lanes >> (4 * q)) & 0xffu, out + 4 * q))
-      continue;
-    for (int r = q; r < q + 2; ++r) {  // one quad on levels of one value, or a pair the kernel refused
-      const unsigned quad = (lanes >> (4 * r)) & 0xfu;
-      if ((uniform >> r) & 1) {
-        sampleUniformLevels(tex, (blended >> r) & 1, w[r], quad, out + 4 * r);
-        continue;
-      }
-      const QuadLevels m{level[r], w[r], true, level[r]};
-      if (!sampleQuadLevels(tex, s, m, c + 4 * r, quad, out + 4 * r))
-        sampleQuad2DGeneral(tex, s, c + 4 * r, bias, quad, out + 4 * r);
-    }
+  const int guessed = _mm_movemask_ps(_mm_castsi128_ps(
+      _mm_and_si128(_mm_cmpeq_epi32(split, guess), _mm_cmplt_epi32(guess, _mm_set1_epi32(uniformFrom)))));
+  out.kernel = out.blended & guessed;
+  out.uniform = (minified & belowLast &
+                 _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(split, _mm_set1_epi32(uniformFrom - 1))))) |
+                (minified & ~belowLast & (last >= uniformFrom ? 0xf : 0)) | (~minified & (base >= uniformFrom ? 0xf : 0));
+  _mm_store_si128(reinterpret_cast<__m128i*>(out.level), guess);
+  _mm_store_ps(out.weight, weight);
+  return true;
+}
+#endif
+
+// sampleQuadLevels of quad q, the kernel or the uniform value laneLevels chose, or
+// sampleQuad2DGeneral where the kernel cannot take a coordinate.
+[[gnu::always_inline]] inline void sampleLaneLevels(const Texture& tex, const SamplerState& s, const QuadLevels& m,
+                                                    bool uniform, const vec2 c[4], float bias, unsigned lanes,
+                                                    vec4 out[4]) {
+  if (uniform) return sampleUniformLevels(tex, m.blended, m.weight, lanes, out);
+  if (!sampleQuadLevels(tex, s, m, c, lanes, out)) sampleQuad2DGeneral(tex, s, c, bias, lanes, out);
+}
+
+// Quads q and q + 1 as laneLevels chose them: both blending and guessed in the pair kernel,
+// else each by sampleLaneLevels.
+[[gnu::always_inline]] inline void samplePairOfLaneLevels(const Texture& tex, const SamplerState& s,
+                                                          const filter::QuadWrap& wrap, const LaneLevels& l, int q,
+                                                          const vec2* c, float bias, unsigned lanes, vec4* out) {
+  if (((l.kernel >> q) & 3) == 3 && trilinearPairAt(tex, wrap, l.level[q], l.level[q + 1], l.weight + q, c + 4 * q,
+                                                    (lanes >> (4 * q)) & 0xffu, out + 4 * q))
+    return;
+  for (int r = q; r < q + 2; ++r) {
+    QuadLevels m;
+    l.quad(r, m);
+    sampleLaneLevels(tex, s, m, (l.uniform >> r) & 1, c + 4 * r, bias, (lanes >> (4 * r)) & 0xfu, out + 4 * r);
   }
+}
+
+// The most common cases of Count quads (sampleQuadBatch2D's four; sampleQuadPair2D's two took
+// no less time so on `cubes` and `bump`, and keeps its own): each quad blending two levels that
+// it guessed, or on levels of one value (laneLevels). Two neighbours that blend go to the pair
+// kernel, any other quad by sampleLaneLevels. Returns false, having written nothing, where a
+// quad is neither case (sampleQuadBatchAt takes them).
+template <int Count>
+[[gnu::always_inline]] inline bool sampleLaneLevelsBatch(const Texture& tex, const SamplerState& s, const vec2* c,
+                                                         float bias, unsigned lanes, vec4* out) {
+#if defined(__SSE2__)
+  LaneLevels l;
+  constexpr int kAll = (1 << Count) - 1;
+  if (!laneLevels<Count>(tex, s, c, bias, l) || ((l.kernel | l.uniform) & kAll) != kAll) return false;
+  const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
+  for (int q = 0; q < Count; q += 2) samplePairOfLaneLevels(tex, s, wrap, l, q, c, bias, lanes, out);
   return true;
 #else
   return false;
@@ -988,7 +1023,7 @@ void sampleQuadBatch2D(const Texture& tex, const SamplerState& s, const vec2* c,
     return;
   }
   if constexpr (Count == 4) {
-    if (trilinearFourGuessed(tex, s, c, bias, lanes, out)) return;
+    if (sampleLaneLevelsBatch<4>(tex, s, c, bias, lanes, out)) return;
   }
   QuadLevels m[Count];
   quadLevelsBatch<Count>(tex, s, c, bias, m);

@@ -790,6 +790,34 @@ TEST(QuadBatches, OneQuadPastTheKernelsRange) {
   EXPECT_EQ(failures, 0);
 }
 
+// Four quads as the common case takes them, their levels chosen side by side: two quads that
+// blend two levels, one of them with its lane 3 (which no derivative reads) far past the
+// kernels' range, so that the pair kernel refuses their pair and each goes alone; a third that
+// blends, and a fourth past the last level (of one value: the texture's 1x1 level). In either
+// order of the pairs, with that lane running or not, each quad is still textureQuad's.
+TEST(QuadBatches, ARefusedPairAndAQuadPastTheLastLevel) {
+  const SamplerTextures t;  // t.pow2: 256 x 128, levels 0-8
+  const NamedSampler trilinear = samplerNamed("trilinear, repeat");
+  auto quad = [](vec2 at, float rho) {  // rho texels a pixel along s, half that along t
+    const vec2 dx(rho / 256.0f, 0.0f), dy(0.0f, 0.5f * rho / 128.0f);
+    return std::vector<vec2>{at, at + dx, at - dy, at + dx - dy};
+  };
+  std::vector<vec2> refused = quad({0.3f, 0.6f}, 5.5f);
+  refused[3] = vec2(1e9f, 0.5f);
+  const std::vector<vec2> pairs[2][2] = {{quad({0.7f, 0.2f}, 3.3f), refused},
+                                         {quad({0.45f, 0.9f}, 2.7f), quad({0.1f, 0.35f}, 700.0f)}};
+  int failures = 0;
+  for (int first = 0; first < 2; ++first) {  // the refused pair as quads 0, 1 or as 2, 3
+    std::vector<vec2> c;
+    for (int p : {first, 1 - first})
+      for (const std::vector<vec2>& q : pairs[p]) c.insert(c.end(), q.begin(), q.end());
+    const unsigned farLane = first == 0 ? 7u : 15u;
+    for (const unsigned idle : {0u, 1u << farLane, 0x1111u})
+      checkBatch(t.pow2, trilinear, c, 0xffffu & ~idle, 0.0f, failures);
+  }
+  EXPECT_EQ(failures, 0);
+}
+
 TEST(QuadBatches, ACountOutsideOneToFourIsAnError) {
   const SamplerTextures t;
   vec2 c[20] = {};
