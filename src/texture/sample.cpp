@@ -656,6 +656,25 @@ struct QuadLevels {
 #endif
 
 #if defined(__SSE2__)
+// quadLambda's lambda on four lanes, rho^2's bits in each (a positive normal float, m 2^e):
+// log2Rho's fastlog2 0.5 (e + m - 1), the biases, NaN as 0 and std::clamp
+// (std::min(std::max(v, lo), hi)), operation for operation.
+[[gnu::always_inline]] inline __m128 lambdasOf(__m128i bits, const SamplerState& s, float bias) {
+  const __m128 f = _mm_sub_ps(
+      _mm_castsi128_ps(_mm_or_si128(_mm_and_si128(bits, _mm_set1_epi32(0x7fffff)), _mm_set1_epi32(0x3f800000))),
+      _mm_set1_ps(1.0f));
+  const __m128 e = _mm_cvtepi32_ps(_mm_sub_epi32(_mm_srli_epi32(bits, 23), _mm_set1_epi32(127)));
+  __m128 lambda = _mm_mul_ps(_mm_set1_ps(0.5f), _mm_add_ps(e, f));
+  lambda = _mm_add_ps(_mm_add_ps(lambda, _mm_set1_ps(s.lodBias)), _mm_set1_ps(bias));
+  lambda = _mm_andnot_ps(_mm_cmpunord_ps(lambda, lambda), lambda);  // NaN -> 0
+  return _mm_min_ps(_mm_set1_ps(s.maxLod), _mm_max_ps(_mm_set1_ps(s.minLod), lambda));
+}
+// The four rho^2's bits that are positive normal floats (lambdasOf's domain).
+[[gnu::always_inline]] inline __m128i normalBits(__m128i bits) {
+  return _mm_and_si128(_mm_cmpgt_epi32(bits, _mm_set1_epi32(0x007fffff)),
+                       _mm_cmplt_epi32(bits, _mm_set1_epi32(0x7f800000)));
+}
+
 // quadLambda's rho^2 = std::max(dot(dx, dx), dot(dy, dy)) of Count quads (2 to 4), quad q's in
 // lane q (dy > dx ? dy : dx), the derivatives scaled by the base level's size.
 template <int Count>
@@ -685,20 +704,11 @@ template <int Count, bool Guess, class Sink>
   if (s.lodLog2 != LodLog2::Exact) {
     const __m128 rho2 = quadRho2s<Count>(tex, c);
     const __m128i bits = _mm_castps_si128(rho2);
-    const __m128i normal = _mm_and_si128(_mm_cmpgt_epi32(bits, _mm_set1_epi32(0x007fffff)),
-                                         _mm_cmplt_epi32(bits, _mm_set1_epi32(0x7f800000)));
+    const __m128i normal = normalBits(bits);
     constexpr int kAll = (1 << Count) - 1;
     if ((_mm_movemask_ps(_mm_castsi128_ps(normal)) & kAll) == kAll) {
-      const __m128 f = _mm_sub_ps(
-          _mm_castsi128_ps(_mm_or_si128(_mm_and_si128(bits, _mm_set1_epi32(0x7fffff)), _mm_set1_epi32(0x3f800000))),
-          _mm_set1_ps(1.0f));
-      const __m128 e = _mm_cvtepi32_ps(_mm_sub_epi32(_mm_srli_epi32(bits, 23), _mm_set1_epi32(127)));
-      __m128 lambda = _mm_mul_ps(_mm_set1_ps(0.5f), _mm_add_ps(e, f));
-      lambda = _mm_add_ps(_mm_add_ps(lambda, _mm_set1_ps(s.lodBias)), _mm_set1_ps(bias));
-      lambda = _mm_andnot_ps(_mm_cmpunord_ps(lambda, lambda), lambda);  // NaN -> 0
-      lambda = _mm_min_ps(_mm_set1_ps(s.maxLod), _mm_max_ps(_mm_set1_ps(s.minLod), lambda));
       alignas(16) float l[4];
-      _mm_store_ps(l, lambda);
+      _mm_store_ps(l, lambdasOf(bits, s, bias));
       if constexpr (Guess) {
         // QuadLevels::guess: base + (e >> 1), e the exponent's arithmetic shift (floor(e / 2)).
         const __m128i guess = _mm_add_epi32(
@@ -912,11 +922,8 @@ struct LaneLevels {
   alignas(16) int level[4];
   alignas(16) float weight[4];
   int kernel, uniform, blended;
-  // This quad as sampleQuadLevels takes it (kernel or uniform), or false where it is neither.
-  bool quad(int q, QuadLevels& m) const {
-    m = {level[q], weight[q], ((blended >> q) & 1) != 0, level[q]};
-    return ((kernel | uniform) >> q) & 1;
-  }
+  // Quad q's levels as sampleQuadLevels takes them, where it is a kernel's or uniform quad.
+  QuadLevels quad(int q) const { return {level[q], weight[q], ((blended >> q) & 1) != 0, level[q]}; }
 };
 // Returns false where a rho^2 is not a positive normal float or the sampler asks for the exact
 // log2 (quadLambdas' other case).
@@ -926,20 +933,9 @@ template <int Count>
   static_assert(Count == 2 || Count == 4);
   constexpr int kAll = (1 << Count) - 1;
   if (s.lodLog2 == LodLog2::Exact) return false;
-  const __m128 rho2 = quadRho2s<Count>(tex, c);
-  const __m128i bits = _mm_castps_si128(rho2);
-  const __m128i normal = _mm_and_si128(_mm_cmpgt_epi32(bits, _mm_set1_epi32(0x007fffff)),
-                                       _mm_cmplt_epi32(bits, _mm_set1_epi32(0x7f800000)));
-  if ((_mm_movemask_ps(_mm_castsi128_ps(normal)) & kAll) != kAll) return false;
-  // quadLambdas' lambda, operation for operation.
-  const __m128i exponent = _mm_sub_epi32(_mm_srli_epi32(bits, 23), _mm_set1_epi32(127));
-  const __m128 f = _mm_sub_ps(
-      _mm_castsi128_ps(_mm_or_si128(_mm_and_si128(bits, _mm_set1_epi32(0x7fffff)), _mm_set1_epi32(0x3f800000))),
-      _mm_set1_ps(1.0f));
-  __m128 lambda = _mm_mul_ps(_mm_set1_ps(0.5f), _mm_add_ps(_mm_cvtepi32_ps(exponent), f));
-  lambda = _mm_add_ps(_mm_add_ps(lambda, _mm_set1_ps(s.lodBias)), _mm_set1_ps(bias));
-  lambda = _mm_andnot_ps(_mm_cmpunord_ps(lambda, lambda), lambda);  // NaN -> 0
-  lambda = _mm_min_ps(_mm_set1_ps(s.maxLod), _mm_max_ps(_mm_set1_ps(s.minLod), lambda));
+  const __m128i bits = _mm_castps_si128(quadRho2s<Count>(tex, c));
+  if ((_mm_movemask_ps(_mm_castsi128_ps(normalBits(bits))) & kAll) != kAll) return false;
+  const __m128 lambda = lambdasOf(bits, s, bias);
   // levelsAt: base where !(lambda > 0), last where lambda >= last - base, else base +
   // floor(lambda) (truncation), blended where the fraction lambda - floor(lambda) is not 0.
   const int base = tex.baseLevel(), last = tex.lastLevel(), uniformFrom = uniformLevels(tex, s);
@@ -949,6 +945,7 @@ template <int Count>
   const int belowLast = _mm_movemask_ps(_mm_cmplt_ps(lambda, _mm_set1_ps(float(last - base))));
   out.blended = minified & belowLast & _mm_movemask_ps(_mm_cmpneq_ps(weight, _mm_setzero_ps()));
   // The guess, base + (e >> 1), where it is floor(lambda) and below uniformLevels.
+  const __m128i exponent = _mm_sub_epi32(_mm_srli_epi32(bits, 23), _mm_set1_epi32(127));
   const __m128i guess = _mm_add_epi32(_mm_srai_epi32(exponent, 1), _mm_set1_epi32(base));
   const __m128i split = _mm_add_epi32(whole, _mm_set1_epi32(base));
   const int guessed = _mm_movemask_ps(_mm_castsi128_ps(
@@ -956,15 +953,15 @@ template <int Count>
   out.kernel = out.blended & guessed;
   out.uniform = (minified & belowLast &
                  _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(split, _mm_set1_epi32(uniformFrom - 1))))) |
-                (minified & ~belowLast & (last >= uniformFrom ? 0xf : 0)) | (~minified & (base >= uniformFrom ? 0xf : 0));
+                (minified & ~belowLast & (last >= uniformFrom ? 0xf : 0)) |
+                (~minified & (base >= uniformFrom ? 0xf : 0));
   _mm_store_si128(reinterpret_cast<__m128i*>(out.level), guess);
   _mm_store_ps(out.weight, weight);
   return true;
 }
-#endif
 
-// sampleQuadLevels of quad q, the kernel or the uniform value laneLevels chose, or
-// sampleQuad2DGeneral where the kernel cannot take a coordinate.
+// A quad as laneLevels chose its levels m: its uniform value, or sampleQuadLevels
+// (sampleQuad2DGeneral where the kernel cannot take a coordinate).
 [[gnu::always_inline]] inline void sampleLaneLevels(const Texture& tex, const SamplerState& s, const QuadLevels& m,
                                                     bool uniform, const vec2 c[4], float bias, unsigned lanes,
                                                     vec4 out[4]) {
@@ -980,12 +977,10 @@ template <int Count>
   if (((l.kernel >> q) & 3) == 3 && trilinearPairAt(tex, wrap, l.level[q], l.level[q + 1], l.weight + q, c + 4 * q,
                                                     (lanes >> (4 * q)) & 0xffu, out + 4 * q))
     return;
-  for (int r = q; r < q + 2; ++r) {
-    QuadLevels m;
-    l.quad(r, m);
-    sampleLaneLevels(tex, s, m, (l.uniform >> r) & 1, c + 4 * r, bias, (lanes >> (4 * r)) & 0xfu, out + 4 * r);
-  }
+  for (int r = q; r < q + 2; ++r)
+    sampleLaneLevels(tex, s, l.quad(r), (l.uniform >> r) & 1, c + 4 * r, bias, (lanes >> (4 * r)) & 0xfu, out + 4 * r);
 }
+#endif
 
 // The most common cases of Count quads (sampleQuadBatch2D's four; sampleQuadPair2D's two took
 // no less time so on `cubes` and `bump`, and keeps its own): each quad blending two levels that
