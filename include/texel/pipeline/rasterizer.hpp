@@ -619,6 +619,10 @@ struct LaneCoverage {
 struct NoStamps {
   bool operator()(int, int, const int64_t*) const { return false; }
 };
+// forEachCoveredQuad's default: no runs, every stamp by stampFn.
+struct NoRuns {
+  void operator()(int, int, const int64_t*) const {}
+};
 
 // Walks the triangle over the tile a quad row at a time and calls quadFn(qx, qy, e, mask)
 // for every quad with a covered lane inside the tile (mask: those lanes; e: the edge functions
@@ -628,11 +632,13 @@ struct NoStamps {
 // some quad on, or up to one, and that quad moves by the same amount from row to row).
 // There, two quads side by side, (qx, qy) and (qx + 2, qy), both wholly inside the triangle
 // and the tile, go to stampFn(qx, qy, e) as one 4x2 stamp, in their order; where it returns
-// false (not taken), each goes to quadFn.
-template <int N, class QuadFn, class StampFn = NoStamps>
+// false (not taken), each goes to quadFn. Where a runFn is given, four such quads side by side
+// from (qx, qy) go to runFn(qx, qy, e) as one run (two stamps), in their order.
+template <int N, class QuadFn, class StampFn = NoStamps, class RunFn = NoRuns>
 void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const TileRect& r, QuadFn&& quadFn,
-                        StampFn&& stampFn = {}) {
+                        StampFn&& stampFn = {}, RunFn&& runFn = {}) {
   constexpr bool kStamps = !std::is_same_v<std::decay_t<StampFn>, NoStamps>;
+  constexpr bool kRuns = !std::is_same_v<std::decay_t<RunFn>, NoRuns>;
   // Quads are aligned to even pixel coordinates; tiles are too.
   const int qx0 = std::max(t.minX, r.x0) & ~1, qy0 = std::max(t.minY, r.y0) & ~1;
   const int qx1 = std::min(t.maxX, r.x1 - 1), qy1 = std::min(t.maxY, r.y1 - 1);
@@ -705,6 +711,14 @@ void forEachCoveredQuad(const setup::Triangle<N>& t, const EdgeSteps& s, const T
       const int stampLo = std::max(fullLo, sp.allLo), stampHi = std::min(fullHi, sp.allHi);
       for (int j = sp.lo; j <= sp.hi; ++j, e[0] += quadStep[0], e[1] += quadStep[1], e[2] += quadStep[2]) {
         const int qx = qx0 + 2 * j;
+        if constexpr (kRuns) {
+          if (j >= stampLo && j + 2 < stampHi) {  // quads j .. j + 3: stamps at j and j + 2
+            runFn(qx, qy, e);
+            j += 3;
+            for (int i = 0; i < 3; ++i) e[i] += 3 * quadStep[i];
+            continue;
+          }
+        }
         if constexpr (kStamps) {
           if (j >= stampLo && j < stampHi && stampFn(qx, qy, e)) {  // quads j and j + 1
             ++j;
@@ -763,28 +777,13 @@ void rasterizeTriangle(const setup::Triangle<N>& t, const TileRect& r, const Dra
         return true;
       };
       if (preparesRuns<Shader>(steps)) {
-        // Where the CPU has AVX-512, a stamp waits for the next: side by side, the two are a
-        // run of four quads prepared at once (prepareRun).
-        struct {
-          int qx, qy;
-          int64_t e[3];
-          bool waiting = false;
-        } held;
-        forEachCoveredQuad(t, steps, r, quad, [&](int qx, int qy, const int64_t e[3]) {
-          if (held.waiting) {
-            if (held.qy == qy && held.qx + 4 == qx) {
-              if (batch.count + 4 > batch.kMax) batch.shade(st, u);
-              batch.addRun(t, prepareRun<Shader, N>(planes, st, target, held.qx, qy, held.e, steps, &batch.next()));
-              if (batch.count == batch.kMax) batch.shade(st, u);
-              held.waiting = false;
-              return true;
-            }
-            stamp(held.qx, held.qy, held.e);
-          }
-          held = {qx, qy, {e[0], e[1], e[2]}, true};
-          return true;
+        // Where the CPU has AVX-512, two stamps side by side are a run of four quads
+        // prepared at once (prepareRun).
+        forEachCoveredQuad(t, steps, r, quad, stamp, [&](int qx, int qy, const int64_t e[3]) {
+          if (batch.count + 4 > batch.kMax) batch.shade(st, u);
+          batch.addRun(t, prepareRun<Shader, N>(planes, st, target, qx, qy, e, steps, &batch.next()));
+          if (batch.count == batch.kMax) batch.shade(st, u);
         });
-        if (held.waiting) stamp(held.qx, held.qy, held.e);
       } else {
         forEachCoveredQuad(t, steps, r, quad, stamp);
       }
