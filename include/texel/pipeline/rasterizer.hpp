@@ -503,6 +503,11 @@ struct QuadBatch {
   // A run of t prepared at next() and the three quads after it (prepareRun; room for four):
   // the quads that are ready (bit j of `ready`) join the batch, in their order.
   void addRun(const setup::Triangle<N>& t, unsigned ready) {
+    if (ready == 0xfu) {  // the common case, without a branch per quad
+      for (int j = 0; j < 4; ++j) triangles[count + j] = &t;
+      count += 4;
+      return;
+    }
     const int first = count;
     for (int j = 0; j < 4; ++j) {
       if (!(ready & (1u << j))) continue;
