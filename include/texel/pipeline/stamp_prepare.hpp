@@ -5,8 +5,8 @@
 // (prepareRun). Part of rasterizer.hpp, which includes it after prepareQuad.
 //
 // The walk (forEachCoveredQuad) hands over a stamp where both quads lie wholly inside the
-// triangle and the tile, and the rasterizer makes two such stamps side by side a run; the
-// small triangles' quads are taken two at a time as they come (prepareQuadPair). Each lane's
+// triangle and the tile, and a run where four do (two such stamps side by side); the small
+// triangles' quads are taken two at a time as they come (prepareQuadPair). Each lane's
 // barycentrics, depth, depth test, 1/w and varyings are the IEEE operations prepareQuad
 // performs, in its order (no multiply-add is fused: the AVX2 target has no FMA, and the
 // AVX-512 code rounds each operation itself), so the quads come out bit for bit as
