@@ -913,7 +913,7 @@ template <int Count>
                                                    const float weight[2], const vec2* c, unsigned lanes, vec4* out);
 
 #if defined(__SSE2__)
-// The levels of Count quads (2 or 4), chosen on the four SSE lanes of quadLambdas' lambda
+// The levels of four quads, chosen on the four SSE lanes of quadLambdas' lambda
 // rather than quad by quad: levelsAt's tests and split side by side (the same bits). Bit q of
 // `kernel`: quad q blends two levels below uniformLevels and guessed its level
 // (QuadLevels::guess), level[q]; of `uniform`: quad q reads levels of one value
@@ -927,14 +927,11 @@ struct LaneLevels {
 };
 // Returns false where a rho^2 is not a positive normal float or the sampler asks for the exact
 // log2 (quadLambdas' other case).
-template <int Count>
 [[gnu::always_inline]] inline bool laneLevels(const Texture& tex, const SamplerState& s, const vec2* c, float bias,
                                               LaneLevels& out) {
-  static_assert(Count == 2 || Count == 4);
-  constexpr int kAll = (1 << Count) - 1;
   if (s.lodLog2 == LodLog2::Exact) return false;
-  const __m128i bits = _mm_castps_si128(quadRho2s<Count>(tex, c));
-  if ((_mm_movemask_ps(_mm_castsi128_ps(normalBits(bits))) & kAll) != kAll) return false;
+  const __m128i bits = _mm_castps_si128(quadRho2s<4>(tex, c));
+  if (_mm_movemask_ps(_mm_castsi128_ps(normalBits(bits))) != 0xf) return false;
   const __m128 lambda = lambdasOf(bits, s, bias);
   // levelsAt: base where !(lambda > 0), last where lambda >= last - base, else base +
   // floor(lambda) (truncation), blended where the fraction lambda - floor(lambda) is not 0.
@@ -982,20 +979,18 @@ template <int Count>
 }
 #endif
 
-// The most common cases of Count quads (sampleQuadBatch2D's four; sampleQuadPair2D's two took
-// no less time so on `cubes` and `bump`, and keeps its own): each quad blending two levels that
-// it guessed, or on levels of one value (laneLevels). Two neighbours that blend go to the pair
+// The most common cases of sampleQuadBatch2D's four quads (the same for sampleQuadPair2D's
+// two took no less time on `cubes` and `bump`): each quad blending two levels that it
+// guessed, or on levels of one value (laneLevels). Two neighbours that blend go to the pair
 // kernel, any other quad by sampleLaneLevels. Returns false, having written nothing, where a
 // quad is neither case (sampleQuadBatchAt takes them).
-template <int Count>
-[[gnu::always_inline]] inline bool sampleLaneLevelsBatch(const Texture& tex, const SamplerState& s, const vec2* c,
-                                                         float bias, unsigned lanes, vec4* out) {
+[[gnu::always_inline]] inline bool sampleFourByLaneLevels(const Texture& tex, const SamplerState& s, const vec2* c,
+                                                          float bias, unsigned lanes, vec4* out) {
 #if defined(__SSE2__)
   LaneLevels l;
-  constexpr int kAll = (1 << Count) - 1;
-  if (!laneLevels<Count>(tex, s, c, bias, l) || ((l.kernel | l.uniform) & kAll) != kAll) return false;
+  if (!laneLevels(tex, s, c, bias, l) || ((l.kernel | l.uniform) & 0xf) != 0xf) return false;
   const filter::QuadWrap wrap = filter::quadWrap(s.wrapS, s.wrapT, tex.pow2Levels(), s.borderColor);
-  for (int q = 0; q < Count; q += 2) samplePairOfLaneLevels(tex, s, wrap, l, q, c, bias, lanes, out);
+  for (int q = 0; q < 4; q += 2) samplePairOfLaneLevels(tex, s, wrap, l, q, c, bias, lanes, out);
   return true;
 #else
   return false;
@@ -1018,7 +1013,7 @@ void sampleQuadBatch2D(const Texture& tex, const SamplerState& s, const vec2* c,
     return;
   }
   if constexpr (Count == 4) {
-    if (sampleLaneLevelsBatch<4>(tex, s, c, bias, lanes, out)) return;
+    if (sampleFourByLaneLevels(tex, s, c, bias, lanes, out)) return;
   }
   QuadLevels m[Count];
   quadLevelsBatch<Count>(tex, s, c, bias, m);
