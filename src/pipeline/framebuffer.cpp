@@ -10,6 +10,7 @@
 
 #if defined(__x86_64__)
 #include <immintrin.h>
+#pragma GCC diagnostic ignored "-Wuninitialized"  // GCC 12's AVX-512 headers (_mm512_undefined_*)
 #endif
 
 namespace texel {
@@ -68,6 +69,23 @@ __attribute__((target("avx2"))) void packRGBA8PairAvx2(const vec4 c[8], uint32_t
   const __m256i ordered = _mm256_permutevar8x32_epi32(bytes, _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7));
   _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), ordered);
 }
+
+__attribute__((target("avx2,avx512f,avx512bw"))) void packRGBA8RunAvx512(const vec4 c[16], uint32_t top[8],
+                                                                         uint32_t bottom[8]) {
+  __m512i i[4];  // quad k's colours, colour 4 k + m in 128-bit lane m
+  for (int k = 0; k < 4; ++k) {
+    const __m512 v =
+        _mm512_min_ps(_mm512_max_ps(_mm512_loadu_ps(&c[4 * k].r), _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
+    i[k] = _mm512_cvtps_epi32(_mm512_mul_ps(v, _mm512_set1_ps(255.0f)));
+  }
+  // Packed within each 128-bit lane m: dword d of lane m holds colour 4 d + m.
+  const __m512i bytes = _mm512_packus_epi16(_mm512_packs_epi32(i[0], i[1]), _mm512_packs_epi32(i[2], i[3]));
+  // The top row's colours 0 1 4 5 8 9 12 13, then the bottom row's 2 3 6 7 10 11 14 15.
+  const __m512i rows =
+      _mm512_permutexvar_epi32(_mm512_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7, 8, 12, 9, 13, 10, 14, 11, 15), bytes);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(top), _mm512_castsi512_si256(rows));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(bottom), _mm512_extracti64x4_epi64(rows, 1));
+}
 }  // namespace
 #endif
 
@@ -77,6 +95,19 @@ void packRGBA8Pair(const vec4 c[8], uint32_t out[8]) {
 #endif
   packRGBA8(c, out);
   packRGBA8(c + 4, out + 4);
+}
+
+void packRGBA8Run(const vec4 c[16], uint32_t top[8], uint32_t bottom[8]) {
+#if defined(__x86_64__)
+  if (simd::active() == simd::Level::AVX512) return packRGBA8RunAvx512(c, top, bottom);
+#endif
+  uint32_t packed[16];
+  packRGBA8Pair(c, packed);
+  packRGBA8Pair(c + 8, packed + 8);
+  for (int j = 0; j < 4; ++j) {
+    std::memcpy(top + 2 * j, packed + 4 * j, 2 * sizeof(uint32_t));
+    std::memcpy(bottom + 2 * j, packed + 4 * j + 2, 2 * sizeof(uint32_t));
+  }
 }
 
 }  // namespace texel

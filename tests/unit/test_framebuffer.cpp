@@ -114,6 +114,38 @@ TEST(Framebuffer, PackingAPairOfQuadsIsPackingEachColour) {
   simd::setLevel(saved);
 }
 
+// packRGBA8Run (a run's sixteen colours, AVX-512 where the CPU has it) writes packRGBA8's bytes
+// of each quad's top lanes (0, 1) to the top row and its bottom lanes (2, 3) to the bottom row,
+// quad j at pixels 2 j and 2 j + 1, on every SIMD level; the pixels around the rows untouched.
+TEST(Framebuffer, PackingARunWritesItsTwoRows) {
+  const simd::Level saved = simd::active();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-0.25f, 1.25f);
+  const float special[] = {0.5f / 255.0f, 1.5f / 255.0f, 254.5f / 255.0f, -0.0f, 1.0f, std::nanf(""), 1.0e30f};
+  for (simd::Level level : {simd::Level::Scalar, simd::Level::AVX2, simd::Level::AVX512}) {
+    if (int(level) > int(simd::supported())) continue;
+    simd::setLevel(level);
+    for (int n = 0; n < 2000; ++n) {
+      vec4 c[16];
+      for (vec4& v : c)
+        for (int k = 0; k < 4; ++k) v[k] = n % 4 == 0 ? special[rng() % std::size(special)] : u(rng);
+      constexpr uint32_t kSentinel = 0xdeadbeefu;
+      uint32_t rows[2][10];  // one sentinel pixel either side of each row
+      for (auto& row : rows) std::fill(std::begin(row), std::end(row), kSentinel);
+      packRGBA8Run(c, rows[0] + 1, rows[1] + 1);
+      for (int r = 0; r < 2; ++r) {
+        ASSERT_EQ(rows[r][0], kSentinel) << simd::name(level);
+        ASSERT_EQ(rows[r][9], kSentinel) << simd::name(level);
+        for (int j = 0; j < 4; ++j)
+          for (int i = 0; i < 2; ++i)
+            ASSERT_EQ(rows[r][1 + 2 * j + i], packRGBA8(c[4 * j + 2 * r + i]))
+                << "quad " << j << " lane " << 2 * r + i << " on " << simd::name(level);
+      }
+    }
+  }
+  simd::setLevel(saved);
+}
+
 TEST(Framebuffer, ToImageRowZeroIsTheTopRow) {
   // Draw into GL row H-1 (top) in red and GL row 0 (bottom) in green, and one marked pixel.
   const int W = 5, H = 7;

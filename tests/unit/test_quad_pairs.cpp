@@ -650,6 +650,93 @@ TEST(QuadPairs, DiscardInThePairFormsWritesWhatTheQuadFormWrites) {
   EXPECT_LT(changed, size_t(kW * kH) * 19 / 20);
 }
 
+// DiscardingPair's rule in a shader that reads its varyings across the lanes only, whose large
+// triangles' quads AVX-512 prepares four side by side (runs: their rows are written at once
+// where no lane is discarded or hidden).
+struct DiscardingRuns {
+  using Uniforms = DiscardingPair::Uniforms;
+  using Varyings = DiscardingPair::Varyings;
+  static Varyings vertex(const Uniforms& u, const VertexIn& in, VertexOut& gl) {
+    return DiscardingPair::vertex(u, in, gl);
+  }
+  static constexpr bool varyingsAcrossLanes = true;
+  static vec4 color(vec4 texel) { return vec4(vec3(texel) * 0.8f, 1.0f); }
+  static vec4 fragment(const Uniforms& u, Fragment<Varyings>& f) {
+    const vec4 t = texture(*u.tex, u.sampler, f, &Varyings::uv);
+    if (DiscardingPair::cut(u, t, f.fragCoord)) f.discard();
+    return color(t);
+  }
+  static void fragmentQuad(const Uniforms& u, QuadFragment<Varyings>& q, vec4 c[4]) {
+    texture(*u.tex, u.sampler, q, &Varyings::uv, c);
+    q.forEachLane([&](int l) {
+      if (DiscardingPair::cut(u, c[l], q.fragCoord(l))) q.discard(l);
+      c[l] = color(c[l]);
+    });
+  }
+  static void fragmentQuadPair(const Uniforms& u, QuadPair<Varyings>& p, vec4 c[8]) {
+    texture(*u.tex, u.sampler, p, &Varyings::uv, c);
+    p.forEachLane([&](int l) {
+      if (DiscardingPair::cut(u, c[l], p.quad[l >> 2].fragCoord(l & 3))) p.discard(l);
+      c[l] = color(c[l]);
+    });
+  }
+  static void fragmentQuadPairs(const Uniforms& u, QuadPairs<Varyings>& p, vec4 c[16]) {
+    texture(*u.tex, u.sampler, p, &Varyings::uv, c);
+    p.forEachLane([&](int l) {
+      if (DiscardingPair::cut(u, c[l], p.quad(l >> 2).fragCoord(l & 3))) p.discard(l);
+      c[l] = color(c[l]);
+    });
+  }
+};
+static_assert(raster::HasQuadPairsForm<DiscardingRuns> && raster::ReadsVaryingsAcrossLanes<DiscardingRuns>);
+
+// Large triangles (the forward pass's batches, and runs): a near quad drawn first, then a far
+// one that it partly hides. Every form on every SIMD level writes the per-lane picture,
+// discards and all.
+TEST(QuadPairs, DiscardInTheRunsOfLargeTrianglesWritesWhatThePerLaneFormWrites) {
+  LevelGuard guard;
+  const std::vector<vec3> pos = {{-1.5f, -1.0f, -2.5f}, {0.3f, -1.2f, -2.0f}, {0.5f, 1.1f, -2.2f},
+                                 {-1.5f, -1.0f, -2.5f}, {0.5f, 1.1f, -2.2f},  {-1.4f, 0.9f, -2.6f},
+                                 {-4.0f, -3.0f, -5.0f}, {4.0f, -3.0f, -6.0f}, {4.0f, 3.0f, -6.0f},
+                                 {-4.0f, -3.0f, -5.0f}, {4.0f, 3.0f, -6.0f},  {-4.0f, 3.0f, -5.0f}};
+  const std::vector<vec2> uv = {{0, 0}, {3, 0}, {3, 2}, {0, 0}, {3, 2}, {0, 2},
+                                {0, 0}, {5, 0}, {5, 4}, {0, 0}, {5, 4}, {0, 4}};
+  const std::vector<float> shade(pos.size(), 0.8f);
+  const Texture2D tex = noiseTexture(64, 32, 9);
+  DiscardingRuns::Uniforms u{perspective(60.0f, float(kW) / float(kH), 0.5f, 20.0f), &tex, SamplerState{}};
+  auto draw = [&]<class Form>(int threads) {
+    Context ctx(threads);
+    ctx.setHiddenSurfaces(HiddenSurfaces::Off);
+    Framebuffer fb(kW, kH);
+    fb.clearColor(vec4(0.1f, 0.2f, 0.3f, 1.0f));
+    fb.clearDepth(1.0f);
+    VertexArray va;
+    va.setAttrib<vec3>(0, std::span<const vec3>(pos), 3);
+    va.setAttrib<vec2>(1, std::span<const vec2>(uv), 2);
+    va.setAttrib<float>(2, std::span<const float>(shade), 1);
+    DrawState st;
+    st.depth = {true, DepthFunc::Less, true};
+    texel::draw<Form>(ctx, fb, st, va, u, DrawCall::arrays(0, pos.size()));
+    return pictureOf(fb);
+  };
+  const Picture perLane = draw.operator()<PerLane<DiscardingRuns>>(1);
+  for (simd::Level level : simdLevels()) {
+    simd::setLevel(level);
+    for (int threads : {1, 2}) {
+      const std::string how = std::string(simd::name(level)) + ", " + std::to_string(threads) + " threads";
+      EXPECT_EQ(differing(draw.operator()<DiscardingRuns>(threads), perLane), 0u) << how << ", two-pair form";
+      EXPECT_EQ(differing(draw.operator()<PairOnly<DiscardingRuns>>(threads), perLane), 0u) << how << ", pair form";
+      EXPECT_EQ(differing(draw.operator()<QuadOnly<DiscardingRuns>>(threads), perLane), 0u) << how << ", quad form";
+    }
+  }
+  // The discards are there: without them, part of the picture differs (the pixels where the
+  // near quad's discarded fragments let the far quad or the background show: some 19 %).
+  u.discarding = false;
+  const size_t changed = differing(draw.operator()<DiscardingRuns>(1), perLane);
+  EXPECT_GT(changed, size_t(kW * kH) / 10);
+  EXPECT_LT(changed, size_t(kW * kH) * 19 / 20);
+}
+
 // --- 4. batches: textureQuads ------------------------------------------------------------
 // textureQuads against textureQuad quad by quad, on one batch of `count` quads (c holds
 // exactly 4 count coordinates): on each SIMD level, each running lane as textureQuad gives it

@@ -60,6 +60,11 @@ inline void packRGBA8(const vec4 c[4], uint32_t out[4]) {
 // packRGBA8 of eight colours (a pair of quads' lanes): on AVX2 two colours to a register, the
 // same clamp, product and rounding; else two packRGBA8 of four.
 void packRGBA8Pair(const vec4 c[8], uint32_t out[8]);
+// packRGBA8 of a run's sixteen colours (four quads side by side in one row, colour 4 j + l
+// lane l of quad j), written as the run's two rows of eight pixels: top[2 j + i] is lane i of
+// quad j (lanes 0, 1: the top row), bottom[2 j + i] its lane 2 + i. On AVX-512 at once, else
+// by pairs; the same clamp, product and rounding.
+void packRGBA8Run(const vec4 c[16], uint32_t top[8], uint32_t bottom[8]);
 inline vec4 unpackRGBA8(uint32_t p) {
   return vec4(float(p & 0xff), float((p >> 8) & 0xff), float((p >> 16) & 0xff), float(p >> 24)) *
          (1.0f / 255.0f);

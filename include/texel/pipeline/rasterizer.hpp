@@ -438,6 +438,16 @@ void writeQuadPair(const DrawState& st, const PreparedQuad<Shader, N>* p, const 
   }
 }
 
+// writeQuad of a run's four shaded quads, p[0] .. p[3] side by side in one row (p[j] at
+// (p[0].qx + 2 j, p[0].qy)), every lane live and none discarded, without blending: the sixteen
+// colours packed at once and each row's eight pixels written in one store (packRGBA8Run).
+template <class Shader, int N, QuadPass kPass = QuadPass::Forward>
+void writeRun(const DrawState& st, const PreparedQuad<Shader, N>* p, const vec4 colors[16]) {
+  if (kPass == QuadPass::Forward && st.depth.test && st.depth.write)
+    for (int j = 0; j < 4; ++j) writeLanes(p[j].px.depth, p[j].z, 0xfu);
+  packRGBA8Run(colors, p[0].px.color[0], p[0].px.color[1]);
+}
+
 // A prepared quad's colours before its shader runs: 0 in the lanes that do not run (the
 // shader writes only the running ones; packRGBA8 converts all four), nothing written for a
 // whole quad. (Zeroing a batch's 256 bytes of colours, which GCC does with rep stos, cost
@@ -490,6 +500,7 @@ struct QuadBatch {
   PreparedQuad<Shader, N> quads[kMax];
   const setup::Triangle<N>* triangles[kMax] = {};
   int count = 0;
+  unsigned runs = 0;  // bit k: quads k .. k + 3 are a run (addRun), all four ready
 
   PreparedQuad<Shader, N>& next() { return quads[count]; }
   void add(const setup::Triangle<N>& t) { triangles[count++] = &t; }  // next() was prepared for t
@@ -505,6 +516,7 @@ struct QuadBatch {
   void addRun(const setup::Triangle<N>& t, unsigned ready) {
     if (ready == 0xfu) {  // the common case, without a branch per quad
       for (int j = 0; j < 4; ++j) triangles[count + j] = &t;
+      runs |= 1u << count;
       count += 4;
       return;
     }
@@ -543,10 +555,26 @@ struct QuadBatch {
       Shader::fragmentQuad(u, q, colors + 4 * k);
       discarded[k] = q.discarded;
     }
+    // A run whose sixteen lanes all passed the depth test and none discarded is written a row
+    // at a time (writeRun); the other quads two at a time, short of a run's first.
+    const bool rowsAtOnce = !st.blend.enabled && st.colorWrite;
     int i = 0;
-    for (; i + 2 <= count; i += 2) writeQuadPair<Shader, N, kPass>(st, quads + i, colors + 4 * i, discarded + i);
-    if (i < count) writeQuad<Shader, N, kPass>(st, quads[i], colors + 4 * i, discarded[i]);
+    while (i < count) {
+      if (rowsAtOnce && (runs & (1u << i)) &&
+          (quads[i].live & quads[i + 1].live & quads[i + 2].live & quads[i + 3].live) == 0xfu &&
+          (discarded[i] | discarded[i + 1] | discarded[i + 2] | discarded[i + 3]) == 0) {
+        writeRun<Shader, N, kPass>(st, quads + i, colors + 4 * i);
+        i += 4;
+      } else if (i + 1 < count && !(runs & (2u << i))) {
+        writeQuadPair<Shader, N, kPass>(st, quads + i, colors + 4 * i, discarded + i);
+        i += 2;
+      } else {
+        writeQuad<Shader, N, kPass>(st, quads[i], colors + 4 * i, discarded[i]);
+        ++i;
+      }
+    }
     count = 0;
+    runs = 0;
   }
 };
 
