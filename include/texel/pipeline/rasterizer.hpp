@@ -556,11 +556,11 @@ struct QuadBatch {
       discarded[k] = q.discarded;
     }
     // A run whose sixteen lanes all passed the depth test and none discarded is written a row
-    // at a time (writeRun); the other quads two at a time, short of a run's first.
-    const bool rowsAtOnce = !st.blend.enabled && st.colorWrite;
+    // at a time (writeRun); the other quads two at a time, short of a run's first. (A batch
+    // without runs, as on the AVX2 level, goes straight to the pairs.)
     int i = 0;
-    while (i < count) {
-      if (rowsAtOnce && (runs & (1u << i)) &&
+    while (runs && !st.blend.enabled && st.colorWrite && i < count) {
+      if ((runs & (1u << i)) &&
           (quads[i].live & quads[i + 1].live & quads[i + 2].live & quads[i + 3].live) == 0xfu &&
           (discarded[i] | discarded[i + 1] | discarded[i + 2] | discarded[i + 3]) == 0) {
         writeRun<Shader, N, kPass>(st, quads + i, colors + 4 * i);
@@ -573,6 +573,8 @@ struct QuadBatch {
         ++i;
       }
     }
+    for (; i + 2 <= count; i += 2) writeQuadPair<Shader, N, kPass>(st, quads + i, colors + 4 * i, discarded + i);
+    if (i < count) writeQuad<Shader, N, kPass>(st, quads[i], colors + 4 * i, discarded[i]);
     count = 0;
     runs = 0;
   }
