@@ -695,44 +695,32 @@ static_assert(raster::HasQuadPairsForm<DiscardingRuns> && raster::ReadsVaryingsA
 // discards and all.
 TEST(QuadPairs, DiscardInTheRunsOfLargeTrianglesWritesWhatThePerLaneFormWrites) {
   LevelGuard guard;
-  const std::vector<vec3> pos = {{-1.5f, -1.0f, -2.5f}, {0.3f, -1.2f, -2.0f}, {0.5f, 1.1f, -2.2f},
-                                 {-1.5f, -1.0f, -2.5f}, {0.5f, 1.1f, -2.2f},  {-1.4f, 0.9f, -2.6f},
-                                 {-4.0f, -3.0f, -5.0f}, {4.0f, -3.0f, -6.0f}, {4.0f, 3.0f, -6.0f},
-                                 {-4.0f, -3.0f, -5.0f}, {4.0f, 3.0f, -6.0f},  {-4.0f, 3.0f, -5.0f}};
-  const std::vector<vec2> uv = {{0, 0}, {3, 0}, {3, 2}, {0, 0}, {3, 2}, {0, 2},
-                                {0, 0}, {5, 0}, {5, 4}, {0, 0}, {5, 4}, {0, 4}};
-  const std::vector<float> shade(pos.size(), 0.8f);
+  TriangleScene scene(0, 0);  // TriangleScene::draw's two draws: the near quad, then the far one
+  scene.pos = {{-1.5f, -1.0f, -2.5f}, {0.3f, -1.2f, -2.0f}, {0.5f, 1.1f, -2.2f},
+               {-1.5f, -1.0f, -2.5f}, {0.5f, 1.1f, -2.2f},  {-1.4f, 0.9f, -2.6f},
+               {-4.0f, -3.0f, -5.0f}, {4.0f, -3.0f, -6.0f}, {4.0f, 3.0f, -6.0f},
+               {-4.0f, -3.0f, -5.0f}, {4.0f, 3.0f, -6.0f},  {-4.0f, 3.0f, -5.0f}};
+  scene.uv = {{0, 0}, {3, 0}, {3, 2}, {0, 0}, {3, 2}, {0, 2}, {0, 0}, {5, 0}, {5, 4}, {0, 0}, {5, 4}, {0, 4}};
+  scene.shade.assign(scene.pos.size(), 0.8f);
   const Texture2D tex = noiseTexture(64, 32, 9);
-  DiscardingRuns::Uniforms u{perspective(60.0f, float(kW) / float(kH), 0.5f, 20.0f), &tex, SamplerState{}};
-  auto draw = [&]<class Form>(int threads) {
-    Context ctx(threads);
-    ctx.setHiddenSurfaces(HiddenSurfaces::Off);
-    Framebuffer fb(kW, kH);
-    fb.clearColor(vec4(0.1f, 0.2f, 0.3f, 1.0f));
-    fb.clearDepth(1.0f);
-    VertexArray va;
-    va.setAttrib<vec3>(0, std::span<const vec3>(pos), 3);
-    va.setAttrib<vec2>(1, std::span<const vec2>(uv), 2);
-    va.setAttrib<float>(2, std::span<const float>(shade), 1);
-    DrawState st;
-    st.depth = {true, DepthFunc::Less, true};
-    texel::draw<Form>(ctx, fb, st, va, u, DrawCall::arrays(0, pos.size()));
-    return pictureOf(fb);
-  };
-  const Picture perLane = draw.operator()<PerLane<DiscardingRuns>>(1);
+  DiscardingRuns::Uniforms u{scene.mvp, &tex, SamplerState{}};
+  const Picture perLane = scene.draw<PerLane<DiscardingRuns>>(u, HiddenSurfaces::Off, 1);
   for (simd::Level level : simdLevels()) {
     simd::setLevel(level);
     for (int threads : {1, 2}) {
       const std::string how = std::string(simd::name(level)) + ", " + std::to_string(threads) + " threads";
-      EXPECT_EQ(differing(draw.operator()<DiscardingRuns>(threads), perLane), 0u) << how << ", two-pair form";
-      EXPECT_EQ(differing(draw.operator()<PairOnly<DiscardingRuns>>(threads), perLane), 0u) << how << ", pair form";
-      EXPECT_EQ(differing(draw.operator()<QuadOnly<DiscardingRuns>>(threads), perLane), 0u) << how << ", quad form";
+      EXPECT_EQ(differing(scene.draw<DiscardingRuns>(u, HiddenSurfaces::Off, threads), perLane), 0u)
+          << how << ", two-pair form";
+      EXPECT_EQ(differing(scene.draw<PairOnly<DiscardingRuns>>(u, HiddenSurfaces::Off, threads), perLane), 0u)
+          << how << ", pair form";
+      EXPECT_EQ(differing(scene.draw<QuadOnly<DiscardingRuns>>(u, HiddenSurfaces::Off, threads), perLane), 0u)
+          << how << ", quad form";
     }
   }
   // The discards are there: without them, part of the picture differs (the pixels where the
-  // near quad's discarded fragments let the far quad or the background show: some 19 %).
+  // near quad's discarded fragments let the far quad or the background show).
   u.discarding = false;
-  const size_t changed = differing(draw.operator()<DiscardingRuns>(1), perLane);
+  const size_t changed = differing(scene.draw<DiscardingRuns>(u, HiddenSurfaces::Off, 1), perLane);
   EXPECT_GT(changed, size_t(kW * kH) / 10);
   EXPECT_LT(changed, size_t(kW * kH) * 19 / 20);
 }
