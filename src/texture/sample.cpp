@@ -853,16 +853,22 @@ template <int Count>
                                             unsigned lanes, vec4* out) {
   MipChoice m[Count];
   if (lambdaFree(s)) {
-    // GL_LINEAR on the base level for every quad (baseChoice): straight to its kernel (plane
-    // with GL_LINEAR 3 % faster; the same for GL_NEAREST was no faster).
+    // The base level for every quad (baseChoice): straight to its kernel, without a level
+    // choice per quad (plane with GL_LINEAR 3 % faster, with GL_NEAREST 2 %).
     const int base = tex.baseLevel();
-    if (s.magFilter == MagFilter::Linear && base < uniformLevels(tex, s)) {
+    if (base < uniformLevels(tex, s)) {
       const TextureLevel& l = tex.levelInUse(base);
       const filter::QuadWrap wrap =
           filter::quadWrap(s.wrapS, s.wrapT, filter::isPow2(l.width) && filter::isPow2(l.height), s.borderColor);
-      if (Count == 2 ? filter::bilinearQuadPair(&l, &l, wrap, c, lanes, out)
-                     : filter::bilinearQuadBatch({l.texels.data(), l.width, l.height}, wrap, c, Count, lanes, out))
+      const filter::LevelRgba8 level{l.texels.data(), l.width, l.height};
+      if (s.magFilter == MagFilter::Nearest) {
+        filter::LevelRgba8 levels[Count];  // every quad on the base level
+        for (int q = 0; q < Count; ++q) levels[q] = level;
+        if (filter::nearestQuadBatch(levels, wrap, c, Count, lanes, out)) return;
+      } else if (Count == 2 ? filter::bilinearQuadPair(&l, &l, wrap, c, lanes, out)
+                            : filter::bilinearQuadBatch(level, wrap, c, Count, lanes, out)) {
         return;
+      }
     }
     for (int q = 0; q < Count; ++q) m[q] = baseChoice(tex, s);
   } else {
