@@ -49,6 +49,7 @@
 #include "texel/pipeline/simd.hpp"
 #include "texel/pipeline/state.hpp"
 #include "texel/pipeline/tile_buffer.hpp"
+#include "texel/pipeline/tile_cover.hpp"
 #include "texel/pipeline/triangle_store.hpp"
 #include "texel/pipeline/vertex_array.hpp"
 
@@ -402,18 +403,28 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
       if (deferred.any()) streamClear(fb, deferred, x0, y0, x1, y1);
       return;
     }
+    bool resolved = false;
+    if constexpr (HiddenSurfaceRemovable<Shader>) resolved = choice.resolve(coverage, float((r.x1 - r.x0) * (r.y1 - r.y0)));
+    // A cleared tile that one of its triangles covers whole is not filled first, and the
+    // triangles before that one reach none of its pixels (tile_cover.hpp).
+    const bool wholeTile = r.x0 == x0 && r.y0 == y0 && r.x1 == x1 && r.y1 == y1;
+    const size_t clearing = deferred.any() && !resolved && wholeTile
+                                ? raster::clearingTriangle<Shader, N>(bin, triangleOf, st, deferred, x0, y0, x1, y1)
+                                : bin.size();
     TileBuffer& buffer = TileBuffer::ofThisThread();
-    if (deferred.any()) buffer.load(fb, deferred, x0, y0, x1, y1);
+    if (deferred.any() && clearing == bin.size()) buffer.load(fb, deferred, x0, y0, x1, y1);
     const raster::PixelTarget target = deferred.any() ? buffer.target(fb, x0, y0) : framebufferTarget;
-    [&] {
-      if constexpr (HiddenSurfaceRemovable<Shader>) {
-        if (choice.resolve(coverage, float((r.x1 - r.x0) * (r.y1 - r.y0)))) {
-          choice.record(raster::rasterizeTileResolved<Shader, N>(bin, triangleOf, r, st, uniforms, target));
-          return;
-        }
-      }
+    if (resolved) {
+      choice.record(raster::rasterizeTileResolved<Shader, N>(bin, triangleOf, r, st, uniforms, target));
+    } else if (clearing < bin.size()) {
+      DrawState passes = st;  // the depth test's result it is known to have at every pixel
+      passes.depth.func = DepthFunc::Always;
+      raster::rasterizeTriangle<Shader, N>(triangleOf(bin[clearing]), r, passes, uniforms, target);
+      for (size_t i = clearing + 1; i < bin.size(); ++i)
+        raster::rasterizeTriangle<Shader, N>(triangleOf(bin[i]), r, st, uniforms, target);
+    } else {
       for (uint32_t name : bin) raster::rasterizeTriangle<Shader, N>(triangleOf(name), r, st, uniforms, target);
-    }();
+    }
     if (deferred.any()) buffer.store(fb, x0, y0, x1, y1);
   }, Schedule::ByThread);
 }

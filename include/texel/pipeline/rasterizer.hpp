@@ -253,9 +253,9 @@ struct QuadPixels {
 };
 
 // §17.3.4: the lanes of `mask` whose fragments pass the depth test (all of them when the
-// test is off).
+// test is off or GL_ALWAYS, without reading the stored depths).
 inline unsigned depthTest(const DepthState& depth, const QuadPixels& px, Lanes4 z, unsigned mask) {
-  if (!depth.test) return mask;
+  if (!depth.test || depth.func == DepthFunc::Always) return mask;
   // The stored depths put together in registers, not in an array: a partial quad's array,
   // stored lane by lane and then loaded whole, stalls store-to-load forwarding.
   const Lanes4 stored = mask == 0xfu  // the common case, without a branch per lane

@@ -131,7 +131,7 @@ TEXEL_STAMP_AVX2 unsigned prepareQuadPairAvx2(const LanePlanes<N>& planes, const
     p[q].live = mask[q];
   }
   if constexpr (kPass == QuadPass::Forward) {
-    if (st.depth.test) {  // depthTest on both
+    if (st.depth.test && st.depth.func != DepthFunc::Always) {  // depthTest on both
       const __m256 stored =
           kStamp ? stampDepths(p[0].px)
                  : _mm256_insertf128_ps(_mm256_castps128_ps256(storedDepths(p[0].px, mask[0])),
@@ -255,7 +255,8 @@ TEXEL_RUN_AVX512 unsigned prepareRunAvx512(const LanePlanes<N>& planes, const Ed
     p[j].live = 0xfu;
   }
   if constexpr (kPass == QuadPass::Forward) {
-    if (st.depth.test) {  // depthTest on all four: each row's eight pixels in one load
+    // depthTest on all four: each row's eight pixels in one load
+    if (st.depth.test && st.depth.func != DepthFunc::Always) {
       const __m512 top = _mm512_castps256_ps512(_mm256_loadu_ps(p[0].px.depth[0]));
       const __m512 bottom = _mm512_castps256_ps512(_mm256_loadu_ps(p[0].px.depth[1]));
       // quad j's lanes: top 2 j, 2 j + 1, bottom 2 j, 2 j + 1 (bottom's indices from 16 on)
