@@ -50,6 +50,7 @@
 #include "texel/pipeline/state.hpp"
 #include "texel/pipeline/tile_buffer.hpp"
 #include "texel/pipeline/tile_cover.hpp"
+#include "texel/pipeline/tile_order.hpp"
 #include "texel/pipeline/triangle_store.hpp"
 #include "texel/pipeline/vertex_array.hpp"
 
@@ -373,8 +374,9 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   }, Schedule::ByThread);
   if (store.empty()) return;
 
-  // --- Rasterization: a tile per task, each thread a band of tiles first (ByThread, as the
-  // --- stages above); within a tile, triangles in submission order. ---
+  // --- Rasterization: a tile per task, each thread a band of tasks first (ByThread, as the
+  // --- stages above: every T-th tile row, tile_order.hpp); within a tile, triangles in
+  // --- submission order. ---
   // The deferred clears (Framebuffer::clearColor, clearDepth) are carried out here, on every
   // tile (the clears cover the whole framebuffer): a tile with triangles is cleared in its
   // task's tile buffer, rasterized there while it stays in cache and written back by
@@ -386,7 +388,9 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   auto& bins = ctx.bins();
   bins.resize(tiles);
   const raster::PixelTarget framebufferTarget = raster::PixelTarget::of(fb);
-  ctx.pool().parallelFor(tiles, [&](size_t tile) {
+  const int threads = ctx.pool().size();
+  ctx.pool().parallelFor(tiles, [&](size_t task) {
+    const size_t tile = raster::tileOfTask(task, tilesX, tilesY, threads);  // every T-th row a band
     std::vector<uint32_t>& bin = bins[tile];
     bin.clear();
     float coverage = 0.0f;
