@@ -1,5 +1,11 @@
 #include "texel/pipeline/thread_pool.hpp"
 
+#include <algorithm>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace texel {
 
 ThreadPool::ThreadPool(int threads) {
@@ -27,25 +33,46 @@ void ThreadPool::run(size_t i) {
   }
 }
 
+// A job may write with streaming stores (a draw's tiles, tile_buffer.cpp), which x86 does not
+// order with the thread's other stores: each thread fences its own once its part is done, so
+// that they are visible to every thread once parallelFor returns (one fence a thread and
+// loop; a fence after every tile made `plane` 4 % slower at one thread).
+namespace {
+void fenceStreamingStores() {
+#if defined(__SSE2__)
+  _mm_sfence();
+#endif
+}
+}  // namespace
+
 void ThreadPool::runIndices(int self) {
   if (schedule_ == Schedule::Shared) {
     while (!failed_.load(std::memory_order_relaxed)) {
       const size_t i = next_.fetch_add(1, std::memory_order_relaxed);
-      if (i >= count_) return;
+      if (i >= count_) break;
       run(i);
     }
+    fenceStreamingStores();
     return;
   }
-  // ByThread: this thread's own share, then each other share's leftovers in turn.
+  // ByThread: this thread's own share a sixteenth of what is left at a time, then each other
+  // share's leftovers one at a time. (Each claim's locked add waits for the thread's
+  // streaming stores to drain: claims of several tiles at once made `plane` 1.5 % faster at
+  // two threads; a quarter at a time, 1.5-3 % slower on `envmap` and `bump`, whose tiles'
+  // costs differ more, by the time the other thread waited at the end.)
   const int threads = size();
   for (int k = 0; k < threads; ++k) {
     Share& share = shares_[size_t((self + k) % threads)];
+    size_t seen = share.next.load(std::memory_order_relaxed);  // what this thread claimed up to
     while (!failed_.load(std::memory_order_relaxed)) {
-      const size_t i = share.next.fetch_add(1, std::memory_order_relaxed);
+      const size_t chunk = k == 0 && share.end > seen ? std::max<size_t>(1, (share.end - seen) / 16) : 1;
+      const size_t i = share.next.fetch_add(chunk, std::memory_order_relaxed);
       if (i >= share.end) break;
-      run(i);
+      seen = std::min(share.end, i + chunk);
+      for (size_t j = i; j < seen; ++j) run(j);
     }
   }
+  fenceStreamingStores();
 }
 
 void ThreadPool::workerLoop(int self) {
@@ -69,6 +96,7 @@ void ThreadPool::parallelFor(size_t count, const std::function<void(size_t)>& fn
   if (count == 0) return;
   if (workers_.empty() || count == 1) {
     for (size_t i = 0; i < count; ++i) fn(i);
+    fenceStreamingStores();
     return;
   }
   {

@@ -34,14 +34,6 @@ void streamRow(void* dst, const void* src, uint32_t value, int n) {
   for (; i < n; ++i) std::memcpy(out + 4 * i, in ? in + 4 * i : reinterpret_cast<const unsigned char*>(&value), 4);
 }
 
-// Streaming stores are weakly ordered: a fence makes them visible before the tile's task
-// ends (and with it, before any other thread can read the pixels).
-void fenceStreamingStores() {
-#if defined(__SSE2__)
-  _mm_sfence();
-#endif
-}
-
 #if defined(__x86_64__)
 // fillRows with 64-byte stores (the baseline target's std::fill_n stores 16 bytes at a time).
 __attribute__((target("avx512f"))) void fillRowsAvx512(void* dst, uint32_t value, int rows, size_t n) {
@@ -87,7 +79,6 @@ void TileBuffer::store(Framebuffer& fb, int x0, int y0, int x1, int y1) const {
     streamRow(fb.storedColorRow(y) + x0, color + size_t(y - y0) * kTileSize, 0, x1 - x0);
     streamRow(fb.storedDepthRow(y) + x0, depth + size_t(y - y0) * kTileSize, 0, x1 - x0);
   }
-  fenceStreamingStores();
 }
 
 void streamClear(Framebuffer& fb, const Framebuffer::DeferredClear& clear, int x0, int y0, int x1, int y1) {
@@ -95,7 +86,6 @@ void streamClear(Framebuffer& fb, const Framebuffer::DeferredClear& clear, int x
     if (clear.color) streamRow(fb.storedColorRow(y) + x0, nullptr, *clear.color, x1 - x0);
     if (clear.depth) streamRow(fb.storedDepthRow(y) + x0, nullptr, std::bit_cast<uint32_t>(*clear.depth), x1 - x0);
   }
-  fenceStreamingStores();
 }
 
 }  // namespace texel

@@ -15,7 +15,8 @@
 // on a band of the framebuffer of its own, the counter's cache line no longer passes between
 // the cores for every tile, and the leftovers, taken one at a time from the other shares,
 // keep the threads busy where the tiles' costs differ (round 19, at two threads: `cubes`
-// 1.4-1.6 % and `envmap` 0.7-1.1 % faster, `plane` and `bump` 0-2 %).
+// 1.4-1.6 % and `envmap` 0.7-1.1 % faster, `plane` and `bump` 0-2 %). A thread claims its own
+// share a sixteenth of what is left at a time, the others' leftovers one at a time.
 #pragma once
 
 #include <atomic>
@@ -46,7 +47,9 @@ class ThreadPool {
   int size() const { return int(workers_.size()) + 1; }  // the calling thread works too
 
   // Calls fn(i) for every i in [0, count), spread over the threads as `schedule` says;
-  // returns when all are done. The first exception thrown by fn is rethrown here.
+  // returns when all are done. The first exception thrown by fn is rethrown here. What fn
+  // writes with streaming stores is visible to every thread once it returns: each thread
+  // fences its own after its part.
   void parallelFor(size_t count, const std::function<void(size_t)>& fn, Schedule schedule = Schedule::Shared);
 
  private:

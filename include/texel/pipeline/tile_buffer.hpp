@@ -29,12 +29,13 @@ struct TileBuffer {
   raster::PixelTarget target(const Framebuffer& fb, int x0, int y0) {
     return {color, depth, size_t(kTileSize), x0, y0, fb.height() - 1};
   }
-  // Writes the pixels back to [x0, x1) x [y0, y1) of fb (streaming stores).
+  // Writes the pixels back to [x0, x1) x [y0, y1) of fb (streaming stores, which the thread
+  // pool fences once the thread's part of the loop is done: thread_pool.hpp).
   void store(Framebuffer& fb, int x0, int y0, int x1, int y1) const;
 };
 
 // Carries out `clear` on the pixels [x0, x1) x [y0, y1) of fb (a tile that nothing in this
-// draw reads) with streaming stores.
+// draw reads) with streaming stores (fenced as store's).
 void streamClear(Framebuffer& fb, const Framebuffer::DeferredClear& clear, int x0, int y0, int x1, int y1);
 
 }  // namespace texel
