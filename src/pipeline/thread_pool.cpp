@@ -69,7 +69,7 @@ void ThreadPool::runIndices(int self) {
       const size_t i = share.next.fetch_add(chunk, std::memory_order_relaxed);
       if (i >= share.end) break;
       seen = std::min(share.end, i + chunk);
-      for (size_t j = i; j < seen; ++j) run(j);
+      for (size_t j = i; j < seen && !failed_.load(std::memory_order_relaxed); ++j) run(j);
     }
   }
   fenceStreamingStores();

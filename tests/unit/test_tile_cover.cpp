@@ -99,48 +99,48 @@ DrawState depthTested(DepthFunc func) {
   return st;
 }
 
-TEST(TileCover, TheClearIsNeedlessOnlyForAnOpaqueWriteNearerThanTheClearedDepth) {
+TEST(TileCover, TheClearMayBeNeedlessOnlyForAnOpaqueWriteWithItsDepth) {
   Framebuffer::DeferredClear clear{0xff336699u, 1.0f};
-  const setup::Triangle<0> t = windowTriangle({-50, -50, 0.3f}, {500, -50, 0.6f}, {-50, 500, 0.9f});
-  auto needless = [&](const DrawState& st) { return raster::makesClearNeedless<shaders::Unlit>(t, st, clear); };
-  EXPECT_TRUE(needless(depthTested(DepthFunc::Less)));
-  EXPECT_TRUE(needless(depthTested(DepthFunc::LEqual)));
+  auto may = [&](const DrawState& st) { return raster::clearMayBeNeedless<shaders::Unlit>(st, clear); };
+  EXPECT_TRUE(may(depthTested(DepthFunc::Less)));
+  EXPECT_TRUE(may(depthTested(DepthFunc::LEqual)));
   for (DepthFunc f : {DepthFunc::Never, DepthFunc::Equal, DepthFunc::Greater, DepthFunc::NotEqual, DepthFunc::GEqual,
                       DepthFunc::Always})
-    EXPECT_FALSE(needless(depthTested(f))) << int(f);
+    EXPECT_FALSE(may(depthTested(f))) << int(f);
   DrawState st = depthTested(DepthFunc::Less);
   st.depth.write = false;  // the cleared depths stay
-  EXPECT_FALSE(needless(st));
+  EXPECT_FALSE(may(st));
   st = depthTested(DepthFunc::Less);
   st.depth.test = false;  // no depth written
-  EXPECT_FALSE(needless(st));
+  EXPECT_FALSE(may(st));
   st = depthTested(DepthFunc::Less);
   st.blend = BlendState::alpha();  // reads the cleared colour
-  EXPECT_FALSE(needless(st));
+  EXPECT_FALSE(may(st));
   st = depthTested(DepthFunc::Less);
   st.colorWrite = false;
-  EXPECT_FALSE(needless(st));
-  EXPECT_FALSE(raster::makesClearNeedless<MayDiscard>(t, depthTested(DepthFunc::Less), clear));
-  // Depths: nearer than the cleared 1.0 with room to spare, or not.
+  EXPECT_FALSE(may(st));
+  EXPECT_FALSE(raster::clearMayBeNeedless<MayDiscard>(depthTested(DepthFunc::Less), clear));
   const DrawState less = depthTested(DepthFunc::Less);
-  auto needlessAt = [&](float z0, float z1, float z2) {
-    const setup::Triangle<0> tri = windowTriangle({-50, -50, z0}, {500, -50, z1}, {-50, 500, z2});
-    return raster::makesClearNeedless<shaders::Unlit>(tri, less, clear);
-  };
-  EXPECT_TRUE(needlessAt(0.99f, 0.999f, 0.9999f));
-  EXPECT_FALSE(needlessAt(0.5f, 0.5f, 1.0f));
-  EXPECT_FALSE(needlessAt(0.5f, 0.5f, std::nextafter(1.0f, 0.0f)));  // within the rounding's margin
-  EXPECT_FALSE(needlessAt(0.5f, NAN, 0.5f));
-  clear.depth = 0.5f;
-  EXPECT_TRUE(needlessAt(0.1f, 0.2f, 0.45f));
-  EXPECT_FALSE(needlessAt(0.1f, 0.2f, 0.55f));
-  clear.depth = 0.0f;  // clamped to [0, 1], no depth is below it
-  EXPECT_FALSE(needlessAt(-0.5f, -0.5f, -0.5f));
+  clear.depth = 0.0f;  // depths are clamped to [0, 1]: none is below it
+  EXPECT_FALSE(may(less));
   clear.depth.reset();  // the depths are the framebuffer's, not known
-  EXPECT_FALSE(needless(less));
+  EXPECT_FALSE(may(less));
   clear.depth = 1.0f;
   clear.color.reset();
-  EXPECT_FALSE(needless(less));
+  EXPECT_FALSE(may(less));
+}
+
+TEST(TileCover, NearerThanTheClearedDepthWithRoomForTheRounding) {
+  auto nearer = [&](float z0, float z1, float z2, float cleared) {
+    return raster::nearerThanCleared(windowTriangle({-50, -50, z0}, {500, -50, z1}, {-50, 500, z2}), cleared);
+  };
+  EXPECT_TRUE(nearer(0.3f, 0.6f, 0.9f, 1.0f));
+  EXPECT_TRUE(nearer(0.99f, 0.999f, 0.9999f, 1.0f));
+  EXPECT_FALSE(nearer(0.5f, 0.5f, 1.0f, 1.0f));
+  EXPECT_FALSE(nearer(0.5f, 0.5f, std::nextafter(1.0f, 0.0f), 1.0f));  // within the rounding's margin
+  EXPECT_FALSE(nearer(0.5f, NAN, 0.5f, 1.0f));
+  EXPECT_TRUE(nearer(0.1f, 0.2f, 0.45f, 0.5f));
+  EXPECT_FALSE(nearer(0.1f, 0.2f, 0.55f, 0.5f));
 }
 
 // The triangle that decides is the first that reaches the tile [64, 128) x [0, 64).
@@ -153,9 +153,8 @@ TEST(TileCover, TheFirstTriangleThatReachesTheTileDecides) {
       windowTriangle({-100, -100, 0.5f}, {400, -100, 1.0f}, {-100, 400, 0.5f}),  // 3: whole, reaching the far plane
   };
   auto decides = [&](std::vector<uint32_t> bin) {
-    return raster::clearingTriangle<shaders::Unlit, 0>(
-        bin, [&](uint32_t k) -> const setup::Triangle<0>& { return triangles[k]; }, depthTested(DepthFunc::Less),
-        clear, 64, 0, 128, 64);
+    return raster::clearingTriangle<0>(
+        bin, [&](uint32_t k) -> const setup::Triangle<0>& { return triangles[k]; }, clear, 64, 0, 128, 64);
   };
   EXPECT_EQ(decides({1, 2}), 0u);
   EXPECT_EQ(decides({0, 1, 2}), 1u);   // the one before reaches none of the tile's pixels

@@ -388,6 +388,7 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   auto& bins = ctx.bins();
   bins.resize(tiles);
   const raster::PixelTarget framebufferTarget = raster::PixelTarget::of(fb);
+  const bool clearMayBeNeedless = raster::clearMayBeNeedless<Shader>(st, deferred);
   const int threads = ctx.pool().size();
   ctx.pool().parallelFor(tiles, [&](size_t task) {
     const size_t tile = raster::tileOfTask(task, tilesX, tilesY, threads);  // every T-th row a band
@@ -408,12 +409,13 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
       return;
     }
     bool resolved = false;
-    if constexpr (HiddenSurfaceRemovable<Shader>) resolved = choice.resolve(coverage, float((r.x1 - r.x0) * (r.y1 - r.y0)));
+    if constexpr (HiddenSurfaceRemovable<Shader>)
+      resolved = choice.resolve(coverage, float((r.x1 - r.x0) * (r.y1 - r.y0)));
     // A cleared tile that one of its triangles covers whole is not filled first, and the
     // triangles before that one reach none of its pixels (tile_cover.hpp).
     const bool wholeTile = r.x0 == x0 && r.y0 == y0 && r.x1 == x1 && r.y1 == y1;
-    const size_t clearing = deferred.any() && !resolved && wholeTile
-                                ? raster::clearingTriangle<Shader, N>(bin, triangleOf, st, deferred, x0, y0, x1, y1)
+    const size_t clearing = clearMayBeNeedless && !resolved && wholeTile
+                                ? raster::clearingTriangle<N>(bin, triangleOf, deferred, x0, y0, x1, y1)
                                 : bin.size();
     TileBuffer& buffer = TileBuffer::ofThisThread();
     if (deferred.any() && clearing == bin.size()) buffer.load(fb, deferred, x0, y0, x1, y1);

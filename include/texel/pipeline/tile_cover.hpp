@@ -45,45 +45,49 @@ TileCover tileCover(const setup::Triangle<N>& t, int x0, int y0, int x1, int y1)
   return whole ? TileCover::Whole : TileCover::Part;
 }
 
-// Whether a triangle that covers a tile whole makes its deferred `clear` needless, as above:
-// the shader never discards (HiddenSurfaceRemovable), blending is off and colour and depth
-// writes on, the test is GL_LESS or GL_LEQUAL and the triangle's every pixel nearer than the
-// cleared depth. Inside the triangle a pixel's depth, clamp01(z0 + l1 dz1 + l2 dz2)
-// (prepareQuad), is a convex combination of the vertices' depths but for the rounding of its
-// few float operations, which `slack` bounds with a wide margin; clamped to [0, 1], it stays
-// below a positive cleared depth that the largest vertex depth plus that margin is below.
-// (False for NaN.)
-template <class Shader, int N>
-bool makesClearNeedless(const setup::Triangle<N>& t, const DrawState& st, const Framebuffer::DeferredClear& clear) {
+// Whether the draw's state lets a triangle that covers a tile whole make the tile's deferred
+// `clear` needless, as above: both buffers cleared, the shader never discards
+// (HiddenSurfaceRemovable), blending off, colour and depth writes on, the test GL_LESS or
+// GL_LEQUAL against a positive cleared depth.
+template <class Shader>
+bool clearMayBeNeedless(const DrawState& st, const Framebuffer::DeferredClear& clear) {
   if constexpr (!HiddenSurfaceRemovable<Shader>) {
     return false;
   } else {
-    if (!clear.color || !clear.depth || t.isPoint || st.blend.enabled || !st.colorWrite) return false;
-    if (!st.depth.test || !st.depth.write) return false;
-    if (st.depth.func != DepthFunc::Less && st.depth.func != DepthFunc::LEqual) return false;
-    const float zMax = std::max({t.z0, t.z0 + t.dz1, t.z0 + t.dz2});
-    const float slack = 1e-6f * (1.0f + std::abs(t.z0) + std::abs(t.dz1) + std::abs(t.dz2));
-    return *clear.depth > 0.0f && zMax + slack < *clear.depth;
+    if (!clear.color || !clear.depth || !(*clear.depth > 0.0f)) return false;
+    if (st.blend.enabled || !st.colorWrite || !st.depth.test || !st.depth.write) return false;
+    return st.depth.func == DepthFunc::Less || st.depth.func == DepthFunc::LEqual;
   }
 }
 
+// Whether every pixel of triangle t is nearer than the cleared depth (GL_LESS and GL_LEQUAL
+// pass). Inside the triangle a pixel's depth, clamp01(z0 + l1 dz1 + l2 dz2) (prepareQuad), is
+// a convex combination of the vertices' depths but for the rounding of its few float
+// operations, which `slack` bounds with a wide margin; clamped to [0, 1], it stays below a
+// positive cleared depth that the largest vertex depth plus that margin is below. (False for
+// NaN, and for a point's square.)
+template <int N>
+bool nearerThanCleared(const setup::Triangle<N>& t, float clearedDepth) {
+  if (t.isPoint) return false;
+  const float zMax = std::max({t.z0, t.z0 + t.dz1, t.z0 + t.dz2});
+  const float slack = 1e-6f * (1.0f + std::abs(t.z0) + std::abs(t.dz1) + std::abs(t.dz2));
+  return zMax + slack < clearedDepth;
+}
+
 // The position in `bin` of the triangle that makes the deferred `clear` of the tile
-// [x0, x1) x [y0, y1) needless (the first that reaches any of its pixels, where it covers
-// them all and makesClearNeedless holds), or bin.size() where there is none.
-template <class Shader, int N, class TriangleOf>
-size_t clearingTriangle(std::span<const uint32_t> bin, TriangleOf&& triangleOf, const DrawState& st,
-                        const Framebuffer::DeferredClear& clear, int x0, int y0, int x1, int y1) {
-  if constexpr (!HiddenSurfaceRemovable<Shader>) {
-    return bin.size();
-  } else {
-    for (size_t k = 0; k < bin.size(); ++k) {
-      const setup::Triangle<N>& t = triangleOf(bin[k]);
-      const TileCover cover = tileCover(t, x0, y0, x1, y1);
-      if (cover == TileCover::Outside) continue;
-      return cover == TileCover::Whole && makesClearNeedless<Shader>(t, st, clear) ? k : bin.size();
-    }
-    return bin.size();
+// [x0, x1) x [y0, y1) needless — the first that reaches any of its pixels, where it covers them
+// all and is nearer than the cleared depth — or bin.size() where there is none. The caller
+// has found clearMayBeNeedless for the draw.
+template <int N, class TriangleOf>
+size_t clearingTriangle(std::span<const uint32_t> bin, TriangleOf&& triangleOf, const Framebuffer::DeferredClear& clear,
+                        int x0, int y0, int x1, int y1) {
+  for (size_t k = 0; k < bin.size(); ++k) {
+    const setup::Triangle<N>& t = triangleOf(bin[k]);
+    const TileCover cover = tileCover(t, x0, y0, x1, y1);
+    if (cover == TileCover::Outside) continue;
+    return cover == TileCover::Whole && nearerThanCleared(t, *clear.depth) ? k : bin.size();
   }
+  return bin.size();
 }
 
 }  // namespace texel::raster
