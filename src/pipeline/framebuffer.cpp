@@ -19,25 +19,52 @@ Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height)
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
     throw Error("framebuffer size " + std::to_string(width) + "x" + std::to_string(height) +
                 " is outside 1..16384");
+  tilesX_ = (width + kTileSize - 1) / kTileSize;
+  tilesY_ = (height + kTileSize - 1) / kTileSize;
   pitch_ = (size_t(width) + 15) & ~size_t(15);
-  color_.resize(pitch_ * size_t(height));  // unwritten (BufferAllocator) until the clear below is carried out
+  color_.resize(pitch_ * size_t(height));  // unwritten (BufferAllocator) until a tile's clear is carried out
   depth_.resize(pitch_ * size_t(height));
   deferred_ = {0xff000000u, 1.0f};
+  pending_.assign(size_t(tilesX_) * size_t(tilesY_), kColorPending | kDepthPending);
 }
 
-void Framebuffer::clearColor(vec4 color) { deferred_.color = packRGBA8(color); }
+void Framebuffer::clearColor(vec4 color) {
+  deferred_.color = packRGBA8(color);
+  for (uint8_t& p : pending_) p |= kColorPending;
+}
 
-void Framebuffer::clearDepth(float depth) { deferred_.depth = std::clamp(depth, 0.0f, 1.0f); }
+void Framebuffer::clearDepth(float depth) {
+  deferred_.depth = std::clamp(depth, 0.0f, 1.0f);
+  for (uint8_t& p : pending_) p |= kDepthPending;
+}
 
-Framebuffer::DeferredClear Framebuffer::takeDeferredClear() { return std::exchange(deferred_, DeferredClear{}); }
+bool Framebuffer::anyDeferred() const {
+  return std::any_of(pending_.begin(), pending_.end(), [](uint8_t p) { return p != 0; });
+}
+
+namespace {
+// Sets the pixels of every tile whose `pending` holds `bit` to `value` in buffer `rows`
+// (pitch pixels a row), and takes the bit off.
+template <class T>
+void fillPendingTiles(T* rows, size_t pitch, int width, int height, int tilesX, std::vector<uint8_t>& pending,
+                      uint8_t bit, T value) {
+  for (size_t tile = 0; tile < pending.size(); ++tile) {
+    if (!(pending[tile] & bit)) continue;
+    pending[tile] &= uint8_t(~bit);
+    const int x0 = int(tile % size_t(tilesX)) * kTileSize, y0 = int(tile / size_t(tilesX)) * kTileSize;
+    const int x1 = std::min(width, x0 + kTileSize), y1 = std::min(height, y0 + kTileSize);
+    for (int y = y0; y < y1; ++y) std::fill(rows + size_t(y) * pitch + size_t(x0), rows + size_t(y) * pitch + size_t(x1), value);
+  }
+}
+}  // namespace
 
 void Framebuffer::carryOutColorClear() {
-  std::fill(color_.begin(), color_.end(), *deferred_.color);
+  fillPendingTiles(color_.data(), pitch_, width_, height_, tilesX_, pending_, kColorPending, *deferred_.color);
   deferred_.color.reset();
 }
 
 void Framebuffer::carryOutDepthClear() {
-  std::fill(depth_.begin(), depth_.end(), *deferred_.depth);
+  fillPendingTiles(depth_.data(), pitch_, width_, height_, tilesX_, pending_, kDepthPending, *deferred_.depth);
   deferred_.depth.reset();
 }
 
@@ -45,10 +72,14 @@ Image Framebuffer::toImage() const {
   Image image(width_, height_, 4);
   for (int y = 0; y < height_; ++y) {
     uint8_t* out = image.row(height_ - 1 - y);
-    if (deferred_.color) {  // a deferred clear: every pixel its colour
-      for (int x = 0; x < width_; ++x) std::memcpy(out + 4 * x, &*deferred_.color, 4);
-    } else {
-      std::memcpy(out, color_.data() + size_t(y) * pitch_, size_t(width_) * 4);
+    const uint32_t* row = color_.data() + size_t(y) * pitch_;
+    for (int tx = 0; tx < tilesX_; ++tx) {  // a tile that holds a deferred colour clear: its colour
+      const int x0 = tx * kTileSize, x1 = std::min(width_, x0 + kTileSize);
+      if (pending_[size_t(y / kTileSize) * size_t(tilesX_) + size_t(tx)] & kColorPending) {
+        for (int x = x0; x < x1; ++x) std::memcpy(out + 4 * x, &*deferred_.color, 4);
+      } else {
+        std::memcpy(out + 4 * x0, row + x0, size_t(x1 - x0) * 4);
+      }
     }
   }
   return image;

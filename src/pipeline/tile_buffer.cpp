@@ -16,22 +16,19 @@ namespace texel {
 
 namespace {
 
-// dst[0, n) = src[0, n) (or n copies of `value` where src is null), 4-byte pixels, by
-// non-temporal stores where dst is 16-byte aligned: the lines go to memory without being read
-// for ownership. (Bytes, not uint32_t: the depth buffer's pixels are floats.)
-void streamRow(void* dst, const void* src, uint32_t value, int n) {
+// dst[0, n) = src[0, n), 4-byte pixels, by non-temporal stores where dst is 16-byte aligned:
+// the lines go to memory without being read for ownership. (Bytes, not uint32_t: the depth
+// buffer's pixels are floats.)
+void streamRow(void* dst, const void* src, int n) {
   auto* out = static_cast<unsigned char*>(dst);
   const auto* in = static_cast<const unsigned char*>(src);
   int i = 0;
 #if defined(__SSE2__)
-  if ((reinterpret_cast<uintptr_t>(out) & 15u) == 0) {
-    const __m128i v = _mm_set1_epi32(int(value));
+  if ((reinterpret_cast<uintptr_t>(out) & 15u) == 0)
     for (; i + 4 <= n; i += 4)
-      _mm_stream_si128(reinterpret_cast<__m128i*>(out + 4 * i),
-                       in ? _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + 4 * i)) : v);
-  }
+      _mm_stream_si128(reinterpret_cast<__m128i*>(out + 4 * i), _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + 4 * i)));
 #endif
-  for (; i < n; ++i) std::memcpy(out + 4 * i, in ? in + 4 * i : reinterpret_cast<const unsigned char*>(&value), 4);
+  if (i < n) std::memcpy(out + 4 * i, in + 4 * i, size_t(n - i) * 4);
 }
 
 #if defined(__x86_64__)
@@ -76,15 +73,8 @@ void TileBuffer::load(Framebuffer& fb, const Framebuffer::DeferredClear& clear, 
 
 void TileBuffer::store(Framebuffer& fb, int x0, int y0, int x1, int y1) const {
   for (int y = y0; y < y1; ++y) {
-    streamRow(fb.storedColorRow(y) + x0, color + size_t(y - y0) * kTileSize, 0, x1 - x0);
-    streamRow(fb.storedDepthRow(y) + x0, depth + size_t(y - y0) * kTileSize, 0, x1 - x0);
-  }
-}
-
-void streamClear(Framebuffer& fb, const Framebuffer::DeferredClear& clear, int x0, int y0, int x1, int y1) {
-  for (int y = y0; y < y1; ++y) {
-    if (clear.color) streamRow(fb.storedColorRow(y) + x0, nullptr, *clear.color, x1 - x0);
-    if (clear.depth) streamRow(fb.storedDepthRow(y) + x0, nullptr, std::bit_cast<uint32_t>(*clear.depth), x1 - x0);
+    streamRow(fb.storedColorRow(y) + x0, color + size_t(y - y0) * kTileSize, x1 - x0);
+    streamRow(fb.storedDepthRow(y) + x0, depth + size_t(y - y0) * kTileSize, x1 - x0);
   }
 }
 

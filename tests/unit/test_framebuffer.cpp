@@ -2,6 +2,7 @@
 // order (PNG row 0 = GL row H-1), the deferred clears, the UNORM packing (a pair of quads' colours
 // at once too), and the size limits.
 #include <cmath>
+#include <cstring>
 #include <iterator>
 #include <random>
 
@@ -24,7 +25,9 @@ TEST(Framebuffer, StartsOpaqueBlackWithDepthOne) {
 
 // A new framebuffer's pixels are not written when it is made (its storage is left as the
 // allocator gives it: malloc's leftovers for a small one, zero pages for a large one), but its
-// black-at-depth-1 start is a deferred clear, which the first draw carries out on every tile.
+// black-at-depth-1 start is a deferred clear on every tile. The first draw carries it out on
+// the tiles it rasterizes, exactly those holding a pixel it draws here (no rectangle edge lies
+// on a tile edge); the others keep it, and every access still reads black at depth 1 there.
 TEST(Framebuffer, ANewFramebufferIsClearedByItsFirstDraw) {
   const uint32_t black = 0xff000000u, white = 0xffffffffu;
   for (const ivec2 size : {ivec2(150, 70), ivec2(1100, 1000)})  // 1100x1000: 4.4 MB a buffer, huge_pages.hpp's path
@@ -44,14 +47,34 @@ TEST(Framebuffer, ANewFramebufferIsClearedByItsFirstDraw) {
       ProbeUniforms u;
       u.color = vec4(1);
       drawVerts(ctx, fb, st, v, u);
-      EXPECT_FALSE(fb.takeDeferredClear().any());
+      auto inside = [&](int x, int y) { return x >= W / 4 && x < W / 2 && y >= H / 4 && y < H / 2; };
+      size_t wrongTiles = 0, carriedOut = 0;
+      for (int ty = 0; ty < fb.tilesY(); ++ty)
+        for (int tx = 0; tx < fb.tilesX(); ++tx) {
+          bool drawnIn = false;
+          for (int y = ty * kTileSize; y < std::min(H, (ty + 1) * kTileSize); ++y)
+            for (int x = tx * kTileSize; x < std::min(W, (tx + 1) * kTileSize); ++x) drawnIn |= inside(x, y);
+          const Framebuffer::DeferredClear held = fb.deferredOn(size_t(ty) * size_t(fb.tilesX()) + size_t(tx));
+          carriedOut += !held.any();
+          wrongTiles += drawnIn ? held.any() : !(held.color == black && held.depth == 1.0f);
+        }
+      EXPECT_EQ(wrongTiles, 0u) << W << "x" << H << ", " << threads << " threads";
+      EXPECT_GT(carriedOut, 0u);
+      EXPECT_LT(carriedOut, size_t(fb.tilesX() * fb.tilesY()));
+      const Image img = fb.toImage();
       size_t wrong = 0, drawn = 0;
       for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
-          const bool inside = x >= W / 4 && x < W / 2 && y >= H / 4 && y < H / 2;
-          drawn += inside;
-          wrong += fb.storedColorRow(y)[x] != (inside ? white : black);
-          wrong += fb.storedDepthRow(y)[x] != (inside ? 0.5f : 1.0f);
+          drawn += inside(x, y);
+          const uint32_t expected = inside(x, y) ? white : black;
+          wrong += fb.color(x, y) != expected;
+          wrong += fb.depth(x, y) != (inside(x, y) ? 0.5f : 1.0f);
+          wrong += std::memcmp(img.pixel8(x, H - 1 - y), &expected, 4) != 0;
+          // The stored pixels, not color(): where the draw carried the clear out, it wrote them.
+          if (!fb.deferredOn(size_t(y / kTileSize) * size_t(fb.tilesX()) + size_t(x / kTileSize)).any()) {
+            wrong += fb.storedColorRow(y)[x] != expected;
+            wrong += fb.storedDepthRow(y)[x] != (inside(x, y) ? 0.5f : 1.0f);
+          }
         }
       EXPECT_GT(drawn, 0u);
       EXPECT_EQ(wrong, 0u) << W << "x" << H << ", " << threads << " threads";
@@ -239,15 +262,17 @@ TEST(Framebuffer, DeferredClearIsSeenByEveryAccess) {
   EXPECT_EQ(fb.depth(4, 2), 0.0f);
   EXPECT_EQ(fb.depthRow(2)[4], 0.0f);
   EXPECT_EQ(fb.storedDepthRow(0)[0], 0.0f);
-  EXPECT_FALSE(fb.takeDeferredClear().any()) << "both carried out";
+  EXPECT_FALSE(fb.anyDeferred()) << "both carried out";
 }
 
-// A draw carries out the deferred clears on every tile as it rasterizes them: those its
-// triangles cover (in the tile buffer, before the depth test reads them), those without
-// triangles, and those outside the scissor; the colour clear alone, the depth clear alone and
-// both; on one and on two threads, on sizes that are not a whole number of 64x64 tiles or of
-// 16-pixel rows. A second draw then works on the framebuffer's own rows.
-TEST(Framebuffer, DrawCarriesOutTheDeferredClearOnEveryTile) {
+// A draw carries out the deferred clears on the tiles it rasterizes, those with triangles
+// inside the scissor (in the tile buffer, before the depth test reads them); a tile without
+// triangles or outside the scissor keeps them, and reads as cleared. The colour clear alone,
+// the depth clear alone and both; on one and on two threads, on sizes that are not a whole
+// number of 64x64 tiles or of 16-pixel rows. A second draw works on the framebuffer's own rows
+// where the first carried the clears out and carries them out on the tiles that still hold
+// them; a row access carries out the rest.
+TEST(Framebuffer, DrawCarriesOutTheDeferredClearOnTheTilesItRasterizes) {
   const uint32_t stale = 0x11223344u, clearColor = packRGBA8(vec4(0.2f, 0.4f, 0.6f, 1.0f)), white = 0xffffffffu,
                  red = packRGBA8(vec4(1, 0, 0, 1));
   struct Case {
@@ -265,6 +290,7 @@ TEST(Framebuffer, DrawCarriesOutTheDeferredClearOnEveryTile) {
           fb.colorRow(y)[x] = stale;  // what an earlier frame left
           fb.depthRow(y)[x] = c.depth ? 0.0f : 0.75f;  // 0: in front of everything, if not cleared
         }
+      ASSERT_FALSE(fb.anyDeferred());
       if (c.color) fb.clearColor(vec4(0.2f, 0.4f, 0.6f, 1.0f));
       if (c.depth) fb.clearDepth(1.0f);
       // A rectangle [0.35 W, 0.65 W) x [0.2 H, 0.6 H) in window space at depth 0.5, GL_LESS,
@@ -284,30 +310,102 @@ TEST(Framebuffer, DrawCarriesOutTheDeferredClearOnEveryTile) {
       drawVerts(ctx, fb, st, rectangle(rx0, ry0, rx1, ry1), u);
       const uint32_t background = c.color ? clearColor : stale;
       const float far = c.depth ? 1.0f : 0.75f;
-      size_t wrong = 0;
+      auto tileOf = [&](int x, int y) { return size_t(y / kTileSize) * size_t(fb.tilesX()) + size_t(x / kTileSize); };
+      // Each tile: carried out where it holds a drawn pixel; still holding the clears made
+      // where it lies wholly outside the rectangle's box (a pixel wider) or the scissor.
+      size_t wrong = 0, held = 0;
+      for (int ty = 0; ty < fb.tilesY(); ++ty)
+        for (int tx = 0; tx < fb.tilesX(); ++tx) {
+          const int x0 = tx * kTileSize, y0 = ty * kTileSize, x1 = std::min(W, x0 + kTileSize),
+                    y1 = std::min(H, y0 + kTileSize);
+          const bool drawnIn = x0 < std::min(rx1, sx1) && x1 > rx0 && y0 < ry1 && y1 > ry0;
+          const bool apart = x0 >= std::min(rx1 + 1, sx1) || x1 <= rx0 - 1 || y0 >= ry1 + 1 || y1 <= ry0 - 1;
+          const Framebuffer::DeferredClear d = fb.deferredOn(size_t(ty) * size_t(fb.tilesX()) + size_t(tx));
+          held += d.any();
+          if (drawnIn) wrong += d.any();
+          if (apart) wrong += d.color.has_value() != c.color || d.depth.has_value() != c.depth;
+        }
+      EXPECT_GT(held, 0u);
+      const Image img = fb.toImage();
       for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
           const bool drawn = x >= rx0 && x < std::min(rx1, sx1) && y >= ry0 && y < ry1;
-          // The stored pixels, not color(): the draw itself must have carried the clear out.
-          wrong += fb.storedColorRow(y)[x] != (drawn ? white : background);
-          wrong += fb.storedDepthRow(y)[x] != (drawn ? 0.5f : far);
+          const uint32_t color = drawn ? white : background;
+          const float depth = drawn ? 0.5f : far;
+          wrong += fb.color(x, y) != color;
+          wrong += fb.depth(x, y) != depth;
+          wrong += std::memcmp(img.pixel8(x, H - 1 - y), &color, 4) != 0;
+          // The stored pixels, not color(): where the draw carried the clears out, it wrote them.
+          const Framebuffer::DeferredClear d = fb.deferredOn(tileOf(x, y));
+          if (!d.color) wrong += fb.storedColorRow(y)[x] != color;
+          if (!d.depth) wrong += fb.storedDepthRow(y)[x] != depth;
         }
       EXPECT_EQ(wrong, 0u) << W << "x" << H << " color " << c.color << " depth " << c.depth << ", " << threads
                            << " threads";
-      EXPECT_FALSE(fb.takeDeferredClear().any());
-      // No clear pending: the next draw tests against the first one's depth in place. A red
-      // rectangle over the left half, at the same depth 0.5: GL_LESS keeps the white pixels.
+      // A red rectangle over the left half, at the same depth 0.5: GL_LESS keeps the white
+      // pixels, in place where the first draw carried the clears out; the tiles that still
+      // hold them (left of the first rectangle) are cleared first.
       st.scissor = {};
       u.color = vec4(1, 0, 0, 1);
       drawVerts(ctx, fb, st, rectangle(0, 0, W / 2, H), u);
+      // Then a row access carries out the colour clear on the tiles that still hold it, and
+      // the stored rows are the whole picture.
+      fb.colorRow(0);
+      fb.depthRow(0);
+      EXPECT_FALSE(fb.anyDeferred());
       wrong = 0;
       for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W / 2; ++x) {
+        for (int x = 0; x < W; ++x) {
           const bool white0 = x >= rx0 && x < std::min(rx1, sx1) && y >= ry0 && y < ry1;
-          wrong += fb.color(x, y) != (white0 ? white : red);
+          const uint32_t color = white0 ? white : x < W / 2 ? red : background;
+          wrong += fb.storedColorRow(y)[x] != color;
+          wrong += fb.storedDepthRow(y)[x] != (x < W / 2 ? 0.5f : far);
         }
       EXPECT_EQ(wrong, 0u) << "second draw, " << W << "x" << H << ", " << threads << " threads";
     }
+}
+
+// A clear after a draw is deferred again on every tile, those the draw carried out too; a
+// draw over part of the framebuffer then leaves the new clear on the rest, and a third clear
+// replaces it there.
+TEST(Framebuffer, EachClearIsDeferredOnEveryTileAgain) {
+  Context ctx(2);
+  const int W = 300, H = 200;
+  Framebuffer fb(W, H);
+  const uint32_t white = 0xffffffffu, blue = packRGBA8(vec4(0, 0, 1, 1)), green = packRGBA8(vec4(0, 1, 0, 1));
+  auto quad = [&](int a0, int b0, int a1, int b1) {
+    Verts v;
+    for (vec2 p : {vec2(a0, b0), vec2(a1, b0), vec2(a1, b1), vec2(a0, b0), vec2(a1, b1), vec2(a0, b1)})
+      v.addWin(p.x, p.y, W, H);
+    return v;
+  };
+  DrawState st;
+  st.depth = {true, DepthFunc::Less, true};
+  ProbeUniforms u;
+  u.color = vec4(1);
+  drawVerts(ctx, fb, st, quad(0, 0, W, H), u);  // every tile carried out, white at 0.5
+  EXPECT_FALSE(fb.anyDeferred());
+  fb.clearColor(vec4(0, 0, 1, 1));
+  fb.clearDepth(1.0f);
+  for (size_t tile = 0; tile < size_t(fb.tilesX() * fb.tilesY()); ++tile)
+    EXPECT_TRUE(fb.deferredOn(tile).color == blue && fb.deferredOn(tile).depth == 1.0f) << tile;
+  drawVerts(ctx, fb, st, quad(10, 10, 50, 50), u);  // tile (0, 0) alone
+  EXPECT_FALSE(fb.deferredOn(0).any());
+  EXPECT_TRUE(fb.deferredOn(1).any());
+  EXPECT_EQ(fb.color(20, 20), white);
+  EXPECT_EQ(fb.color(5, 5), blue) << "tile (0, 0) was cleared before its triangles";
+  EXPECT_EQ(fb.color(200, 150), blue);
+  EXPECT_EQ(fb.depth(200, 150), 1.0f);
+  fb.clearColor(vec4(0, 1, 0, 1));
+  EXPECT_EQ(fb.color(20, 20), green);
+  EXPECT_EQ(fb.color(200, 150), green);
+  EXPECT_EQ(fb.depth(20, 20), 0.5f) << "the depth clear is not repeated";
+  EXPECT_EQ(fb.depth(200, 150), 1.0f) << "the depth clear is still held";
+  const Image img = fb.toImage();
+  size_t wrong = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) wrong += std::memcmp(img.pixel8(x, H - 1 - y), &green, 4) != 0;
+  EXPECT_EQ(wrong, 0u);
 }
 
 // A draw that rasterizes nothing (here every triangle is culled) leaves the clear deferred,

@@ -163,6 +163,13 @@ TEST(TileCover, TheFirstTriangleThatReachesTheTileDecides) {
   EXPECT_EQ(decides({0, 3, 1}), 3u);   // the first to reach it is not surely nearer: none
   EXPECT_EQ(decides({0}), 1u);
   EXPECT_EQ(decides({}), 0u);
+  // A tile that holds one of the clears alone: none (a tile's own depths are not the clear's).
+  for (const Framebuffer::DeferredClear one : {Framebuffer::DeferredClear{0xff000000u, std::nullopt},
+                                               Framebuffer::DeferredClear{std::nullopt, 1.0f}})
+    EXPECT_EQ(raster::clearingTriangle<0>(
+                  std::vector<uint32_t>{1, 2}, [&](uint32_t k) -> const setup::Triangle<0>& { return triangles[k]; },
+                  one, 64, 0, 128, 64),
+              2u);
 }
 
 // --- whole draws ---------------------------------------------------------------------------
@@ -187,11 +194,8 @@ Texture2D noiseTexture() {
   return tex;
 }
 
-// The picture of the quads drawn after the clears, with the clears carried out by the draw
-// (deferred: the tile buffers, where covered tiles are not filled) or before it; hidden
-// surfaces removed as `mode` says (a resolved tile is filled).
-test::Picture drawQuads(const std::vector<Quad>& quads, const DrawState& st, float clearDepth, bool deferred,
-                        int threads, HiddenSurfaces mode = HiddenSurfaces::Auto) {
+// The quads drawn into fb in one draw call.
+void drawQuadsInto(Context& ctx, Framebuffer& fb, const std::vector<Quad>& quads, const DrawState& st) {
   static const Texture2D tex = noiseTexture();
   std::vector<vec4> pos;
   std::vector<vec2> uv;
@@ -212,6 +216,14 @@ test::Picture drawQuads(const std::vector<Quad>& quads, const DrawState& st, flo
   shaders::MaterialUniforms u;
   u.texture = &tex;
   u.sampler.minFilter = MinFilter::LinearMipmapLinear;
+  draw<shaders::Unlit>(ctx, fb, st, va, u, DrawCall::elements(indices));
+}
+
+// The picture of the quads drawn after the clears, with the clears carried out by the draw
+// (deferred: the tile buffers, where covered tiles are not filled) or before it; hidden
+// surfaces removed as `mode` says (a resolved tile is filled).
+test::Picture drawQuads(const std::vector<Quad>& quads, const DrawState& st, float clearDepth, bool deferred,
+                        int threads, HiddenSurfaces mode = HiddenSurfaces::Auto) {
   Context ctx(threads);
   ctx.setHiddenSurfaces(mode);
   Framebuffer fb(kW, kH);
@@ -221,7 +233,7 @@ test::Picture drawQuads(const std::vector<Quad>& quads, const DrawState& st, flo
     fb.colorRow(0);
     fb.depthRow(0);
   }
-  draw<shaders::Unlit>(ctx, fb, st, va, u, DrawCall::elements(indices));
+  drawQuadsInto(ctx, fb, quads, st);
   return pictureOf(fb);
 }
 
@@ -274,6 +286,42 @@ TEST(TileCover, CoveredTilesComeOutAsFilledOnes) {
   size_t clearColour = 0;
   for (uint32_t c : floorOnly.color) clearColour += c == packRGBA8(vec4(0.2f, 0.4f, 0.6f, 1.0f));
   EXPECT_LT(clearColour, size_t(kW * kH) / 100);
+}
+
+// A tile that holds the colour clear alone (a first draw carried out both clears on it, then
+// only the colour was cleared again) keeps its own depths: a quad over the whole tile is not
+// taken as the tile's first fill, though the framebuffer's other tiles still hold the depth
+// clear. Against the same draws with every clear carried out at once.
+TEST(TileCover, ATileHoldingTheColourClearAloneKeepsItsDepths) {
+  const Quad corner{-1.0f, -1.0f, -0.6f, -0.6f, {0.2f, 0.2f, 0.2f, 0.2f}, 1.0f};  // in tile (0, 0) alone
+  const Quad floor{-1.2f, -1.2f, 1.2f, 1.2f, {0.5f, 0.5f, 0.5f, 0.5f}, 6.0f};     // over every tile, behind it
+  const vec4 second(0.9f, 0.8f, 0.1f, 1.0f);
+  auto picture = [&](bool deferred) {
+    Context ctx(1);
+    Framebuffer fb(kW, kH);
+    fb.clearColor(vec4(0.2f, 0.4f, 0.6f, 1.0f));
+    fb.clearDepth(1.0f);
+    if (!deferred) fb.depthRow(0);
+    drawQuadsInto(ctx, fb, {corner}, depthTested(DepthFunc::Less));
+    if (deferred) {
+      EXPECT_FALSE(fb.deferredOn(0).any());
+    }
+    fb.clearColor(second);
+    if (deferred) {
+      EXPECT_TRUE(fb.deferredOn(0).color && !fb.deferredOn(0).depth);
+      EXPECT_TRUE(fb.deferredOn(1).color && fb.deferredOn(1).depth);
+    } else {
+      fb.colorRow(0);
+    }
+    drawQuadsInto(ctx, fb, {floor}, depthTested(DepthFunc::Less));
+    return pictureOf(fb);
+  };
+  const test::Picture got = picture(true), want = picture(false);
+  EXPECT_EQ(differing(got, want), 0u);
+  // The corner quad's pixels show the second clear's colour, in front of the floor.
+  size_t cleared = 0;
+  for (uint32_t c : got.color) cleared += c == packRGBA8(second);
+  EXPECT_GT(cleared, 100u);
 }
 
 }  // namespace

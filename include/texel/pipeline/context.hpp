@@ -9,13 +9,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include "texel/pipeline/framebuffer.hpp"  // kTileSize
 #include "texel/pipeline/thread_pool.hpp"
 
 namespace texel {
-
-// The framebuffer is cut into tiles of kTileSize x kTileSize pixels; one thread owns a tile
-// while it rasterizes, so the output is bit-identical for any thread count.
-inline constexpr int kTileSize = 64;
 
 // Whether a tile's hidden fragments are left unshaded (pipeline/hidden_surface.hpp). It only
 // ever applies to draws whose shader declares hiddenSurfaceRemoval and whose blending is off,

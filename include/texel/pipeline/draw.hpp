@@ -345,7 +345,7 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   const HiddenSurfaces hiddenSurfaces =
       HiddenSurfaceRemovable<Shader> && !st.blend.enabled ? ctx.hiddenSurfaces() : HiddenSurfaces::Off;
   const bool estimate = hiddenSurfaces == HiddenSurfaces::Auto;
-  const int tilesX = (fb.width() + kTileSize - 1) / kTileSize, tilesY = (fb.height() + kTileSize - 1) / kTileSize;
+  const int tilesX = fb.tilesX(), tilesY = fb.tilesY();  // the framebuffer's tiles
   const size_t tiles = size_t(tilesX) * size_t(tilesY);
   auto& chunkBins = ctx.scratch<std::vector<std::vector<uint32_t>>, detail::ChunkBins>();
   auto& chunkCoverage = ctx.scratch<std::vector<float>, detail::ChunkCoverage>();
@@ -377,12 +377,12 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
   // --- Rasterization: a tile per task, each thread a band of tasks first (ByThread, as the
   // --- stages above: every T-th tile row, tile_order.hpp); within a tile, triangles in
   // --- submission order. ---
-  // The deferred clears (Framebuffer::clearColor, clearDepth) are carried out here, on every
-  // tile (the clears cover the whole framebuffer): a tile with triangles is cleared in its
-  // task's tile buffer, rasterized there while it stays in cache and written back by
-  // streaming stores (tile_buffer.hpp); any other tile, without triangles or outside the
-  // scissor, is cleared by streaming stores alone.
-  const Framebuffer::DeferredClear deferred = fb.takeDeferredClear();
+  // The deferred clears (Framebuffer::clearColor, clearDepth) are carried out here on every
+  // tile with triangles inside the scissor: the tile is cleared in its task's tile buffer,
+  // rasterized there while it stays in cache and written back by streaming stores
+  // (tile_buffer.hpp). Any other tile keeps the clears it holds (Framebuffer::deferredOn)
+  // until a later draw or an access carries them out.
+  const Framebuffer::DeferredClear& deferred = fb.deferred();
   raster::ResolveChoice choice(hiddenSurfaces);
   auto triangleOf = [&](uint32_t name) -> const setup::Triangle<N>& { return store(name); };
   auto& bins = ctx.bins();
@@ -404,10 +404,8 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
     const int x0 = tx * kTileSize, y0 = ty * kTileSize;  // the whole tile, inside the framebuffer
     const int x1 = std::min(fb.width(), x0 + kTileSize), y1 = std::min(fb.height(), y0 + kTileSize);
     const raster::TileRect r{std::max(rx0, x0), std::max(ry0, y0), std::min(rx1, x1), std::min(ry1, y1)};
-    if (bin.empty() || r.x0 >= r.x1 || r.y0 >= r.y1) {
-      if (deferred.any()) streamClear(fb, deferred, x0, y0, x1, y1);
-      return;
-    }
+    if (bin.empty() || r.x0 >= r.x1 || r.y0 >= r.y1) return;  // its clears, if any, stay deferred
+    const Framebuffer::DeferredClear clear = fb.deferredOn(tile);
     bool resolved = false;
     if constexpr (HiddenSurfaceRemovable<Shader>)
       resolved = choice.resolve(coverage, float((r.x1 - r.x0) * (r.y1 - r.y0)));
@@ -415,11 +413,11 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
     // triangles before that one reach none of its pixels (tile_cover.hpp).
     const bool wholeTile = r.x0 == x0 && r.y0 == y0 && r.x1 == x1 && r.y1 == y1;
     const size_t clearing = clearMayBeNeedless && !resolved && wholeTile
-                                ? raster::clearingTriangle<N>(bin, triangleOf, deferred, x0, y0, x1, y1)
+                                ? raster::clearingTriangle<N>(bin, triangleOf, clear, x0, y0, x1, y1)
                                 : bin.size();
     TileBuffer& buffer = TileBuffer::ofThisThread();
-    if (deferred.any() && clearing == bin.size()) buffer.load(fb, deferred, x0, y0, x1, y1);
-    const raster::PixelTarget target = deferred.any() ? buffer.target(fb, x0, y0) : framebufferTarget;
+    if (clear.any() && clearing == bin.size()) buffer.load(fb, clear, x0, y0, x1, y1);
+    const raster::PixelTarget target = clear.any() ? buffer.target(fb, x0, y0) : framebufferTarget;
     if (resolved) {
       choice.record(raster::rasterizeTileResolved<Shader, N>(bin, triangleOf, r, st, uniforms, target));
     } else if (clearing < bin.size()) {
@@ -431,7 +429,10 @@ void draw(Context& ctx, Framebuffer& fb, const DrawState& st, const VertexArray&
     } else {
       for (uint32_t name : bin) raster::rasterizeTriangle<Shader, N>(triangleOf(name), r, st, uniforms, target);
     }
-    if (deferred.any()) buffer.store(fb, x0, y0, x1, y1);
+    if (clear.any()) {
+      buffer.store(fb, x0, y0, x1, y1);
+      fb.carriedOut(tile);
+    }
   }, Schedule::ByThread);
 }
 

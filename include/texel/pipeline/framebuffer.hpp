@@ -71,37 +71,57 @@ inline vec4 unpackRGBA8(uint32_t p) {
 }
 
 
+// The framebuffer is cut into tiles of kTileSize x kTileSize pixels, tile (tx, ty) covering
+// [64 tx, 64 tx + 64) x [64 ty, 64 ty + 64) within it, tile index ty * tilesX() + tx. A draw
+// rasterizes a tile at a time, one thread owning it, so the output is bit-identical for any
+// thread count; a deferred clear is kept a tile at a time (Framebuffer::deferredOn).
+inline constexpr int kTileSize = 64;
+
 class Framebuffer {
  public:
   Framebuffer() = default;
-  // Opaque black at depth 1, as a deferred clear (the pixels are first written when the
-  // first draw or access carries it out, on the draw's threads). Throws texel::Error unless
-  // 1 <= width, height <= 16384.
+  // Opaque black at depth 1, as a deferred clear (the pixels are first written when a draw or
+  // an access carries it out). Throws texel::Error unless 1 <= width, height <= 16384.
   Framebuffer(int width, int height);
 
   int width() const { return width_; }
   int height() const { return height_; }
+  int tilesX() const { return tilesX_; }
+  int tilesY() const { return tilesY_; }
 
   // glClearColor + glClear(GL_COLOR_BUFFER_BIT), glClearDepth + glClear(GL_DEPTH_BUFFER_BIT)
-  // (the depth clamped to [0, 1]). A clear is deferred, as llvmpipe bins one into its scene:
-  // the next draw carries it out a tile at a time on its threads, each tile just before its
-  // triangles, while the tile is in cache (draw.hpp); every other access to the pixels
-  // (color(), depth(), the rows, toImage()) sees the cleared values.
+  // (the depth clamped to [0, 1]). A clear is deferred on every tile, as llvmpipe bins one
+  // into its scene: a draw carries it out on each tile that it rasterizes, just before the
+  // tile's triangles, while the tile is in cache (draw.hpp); a tile that no draw reaches keeps
+  // it until it is read, as a GPU's fast clear does. Every access to the pixels (color(),
+  // depth(), the rows, toImage()) sees the cleared values; toImage() writes a deferred tile's
+  // colour straight into the image.
   void clearColor(vec4 color);
   void clearDepth(float depth = 1.0f);
 
-  // The clears not carried out yet.
+  // Clears not carried out yet: the value of each buffer's clear.
   struct DeferredClear {
     std::optional<uint32_t> color;  // packRGBA8 of the clear colour
     std::optional<float> depth;
 
     bool any() const { return color || depth; }
   };
-  // Returns the deferred clears and forgets them: the caller then carries them out on every
-  // pixel before anything else reads or writes it (the draw, tile by tile: tile_buffer.hpp).
-  DeferredClear takeDeferredClear();
+  // The clears that tile `tile` still holds: what a draw carries out on it before anything
+  // else reads or writes its pixels (tile_buffer.hpp).
+  DeferredClear deferredOn(size_t tile) const {
+    const uint8_t p = pending_[tile];
+    return {p & kColorPending ? deferred_.color : std::nullopt, p & kDepthPending ? deferred_.depth : std::nullopt};
+  }
+  // The draw has carried out tile's deferred clears (written every pixel of the tile). Tiles
+  // are distinct bytes: the draw's threads mark theirs at once.
+  void carriedOut(size_t tile) { pending_[tile] = 0; }
+  // The clears that some tile may still hold (their values): what every tile of a draw is
+  // asked about.
+  const DeferredClear& deferred() const { return deferred_; }
+  // Whether any tile still holds a deferred clear.
+  bool anyDeferred() const;
 
-  // Row y of each buffer (a deferred clear of that buffer is carried out first).
+  // Row y of each buffer (that buffer's deferred clear is carried out first, on every tile).
   uint32_t* colorRow(int y) {
     if (deferred_.color) carryOutColorClear();
     return storedColorRow(y);
@@ -111,13 +131,13 @@ class Framebuffer {
     return storedDepthRow(y);
   }
   uint32_t color(int x, int y) const {
-    return deferred_.color ? *deferred_.color : color_[size_t(y) * pitch_ + size_t(x)];
+    return pending_[tileOf(x, y)] & kColorPending ? *deferred_.color : color_[size_t(y) * pitch_ + size_t(x)];
   }
   float depth(int x, int y) const {
-    return deferred_.depth ? *deferred_.depth : depth_[size_t(y) * pitch_ + size_t(x)];
+    return pending_[tileOf(x, y)] & kDepthPending ? *deferred_.depth : depth_[size_t(y) * pitch_ + size_t(x)];
   }
-  // The rows as they are stored, deferred clears or not: for the rasterizer, inside a draw
-  // that has taken the clears over. Row y + 1 starts pitch() pixels after row y.
+  // The rows as they are stored, deferred clears or not: for the rasterizer, on the tiles
+  // whose clears it has carried out. Row y + 1 starts pitch() pixels after row y.
   uint32_t* storedColorRow(int y) { return color_.data() + size_t(y) * pitch_; }
   float* storedDepthRow(int y) { return depth_.data() + size_t(y) * pitch_; }
   size_t pitch() const { return pitch_; }
@@ -133,10 +153,13 @@ class Framebuffer {
   }
 
  private:
+  static constexpr uint8_t kColorPending = 1, kDepthPending = 2;  // pending_'s bits
+  size_t tileOf(int x, int y) const { return size_t(y / kTileSize) * size_t(tilesX_) + size_t(x / kTileSize); }
+  // Each buffer's deferred clear written on every tile that holds it; then no tile does.
   void carryOutColorClear();
   void carryOutDepthClear();
 
-  int width_ = 0, height_ = 0;
+  int width_ = 0, height_ = 0, tilesX_ = 0, tilesY_ = 0;
   // Pixels from one row to the next: the width rounded up to 16, so that every row starts on
   // a cache line. The buffers start on one too, so the tiles' columns (multiples of 64
   // pixels) are line boundaries and no two threads' tiles share a line: no false sharing
@@ -144,7 +167,8 @@ class Framebuffer {
   size_t pitch_ = 0;
   std::vector<uint32_t, BufferAllocator<uint32_t>> color_;
   std::vector<float, BufferAllocator<float>> depth_;
-  DeferredClear deferred_;
+  DeferredClear deferred_;        // the latest clear's values, while some tile may hold them
+  std::vector<uint8_t> pending_;  // per tile: kColorPending, kDepthPending where it holds them
 };
 
 }  // namespace texel

@@ -1,5 +1,5 @@
 // texel/pipeline/tile_buffer.hpp — a tile's own copy of its pixels, for the draw that carries
-// out a deferred clear (Framebuffer::clearColor, clearDepth).
+// out the tile's deferred clears (Framebuffer::clearColor, clearDepth, deferredOn).
 //
 // The tile is cleared in the buffer, where it stays in cache while its triangles are
 // rasterized, and then written to the framebuffer with non-temporal stores: the framebuffer's
@@ -33,9 +33,5 @@ struct TileBuffer {
   // pool fences once the thread's part of the loop is done: thread_pool.hpp).
   void store(Framebuffer& fb, int x0, int y0, int x1, int y1) const;
 };
-
-// Carries out `clear` on the pixels [x0, x1) x [y0, y1) of fb (a tile that nothing in this
-// draw reads) with streaming stores (fenced as store's).
-void streamClear(Framebuffer& fb, const Framebuffer::DeferredClear& clear, int x0, int y0, int x1, int y1);
 
 }  // namespace texel

@@ -76,11 +76,13 @@ bool nearerThanCleared(const setup::Triangle<N>& t, float clearedDepth) {
 
 // The position in `bin` of the triangle that makes the deferred `clear` of the tile
 // [x0, x1) x [y0, y1) needless — the first that reaches any of its pixels, where it covers them
-// all and is nearer than the cleared depth — or bin.size() where there is none. The caller
-// has found clearMayBeNeedless for the draw.
+// all and is nearer than the cleared depth — or bin.size() where there is none, or where the
+// tile does not hold both clears (Framebuffer::deferredOn: its depths are then its own). The
+// caller has found clearMayBeNeedless for the draw.
 template <int N, class TriangleOf>
 size_t clearingTriangle(std::span<const uint32_t> bin, TriangleOf&& triangleOf, const Framebuffer::DeferredClear& clear,
                         int x0, int y0, int x1, int y1) {
+  if (!clear.color || !clear.depth) return bin.size();
   for (size_t k = 0; k < bin.size(); ++k) {
     const setup::Triangle<N>& t = triangleOf(bin[k]);
     const TileCover cover = tileCover(t, x0, y0, x1, y1);
