@@ -265,6 +265,14 @@ TEST(Framebuffer, DeferredClearIsSeenByEveryAccess) {
   EXPECT_FALSE(fb.anyDeferred()) << "both carried out";
 }
 
+// The rectangle [a0, a1) x [b0, b1) of a W x H window as two counter-clockwise triangles.
+Verts windowRectangle(int a0, int b0, int a1, int b1, int W, int H) {
+  Verts v;
+  for (vec2 p : {vec2(a0, b0), vec2(a1, b0), vec2(a1, b1), vec2(a0, b0), vec2(a1, b1), vec2(a0, b1)})
+    v.addWin(p.x, p.y, W, H);
+  return v;
+}
+
 // A draw carries out the deferred clears on the tiles it rasterizes, those with triangles
 // inside the scissor (in the tile buffer, before the depth test reads them); a tile without
 // triangles or outside the scissor keeps them, and reads as cleared. The colour clear alone,
@@ -296,12 +304,7 @@ TEST(Framebuffer, DrawCarriesOutTheDeferredClearOnTheTilesItRasterizes) {
       // A rectangle [0.35 W, 0.65 W) x [0.2 H, 0.6 H) in window space at depth 0.5, GL_LESS,
       // with the scissor cutting the raster area to x < W / 2.
       const int rx0 = int(0.35 * W), rx1 = int(0.65 * W), ry0 = int(0.2 * H), ry1 = int(0.6 * H), sx1 = W / 2;
-      auto rectangle = [&](int a0, int b0, int a1, int b1) {
-        Verts v;
-        for (vec2 p : {vec2(a0, b0), vec2(a1, b0), vec2(a1, b1), vec2(a0, b0), vec2(a1, b1), vec2(a0, b1)})
-          v.addWin(p.x, p.y, W, H);
-        return v;
-      };
+      auto rectangle = [&](int a0, int b0, int a1, int b1) { return windowRectangle(a0, b0, a1, b1, W, H); };
       DrawState st;
       st.depth = {true, DepthFunc::Less, true};
       st.scissor = {0, 0, sx1, H};
@@ -373,12 +376,7 @@ TEST(Framebuffer, EachClearIsDeferredOnEveryTileAgain) {
   const int W = 300, H = 200;
   Framebuffer fb(W, H);
   const uint32_t white = 0xffffffffu, blue = packRGBA8(vec4(0, 0, 1, 1)), green = packRGBA8(vec4(0, 1, 0, 1));
-  auto quad = [&](int a0, int b0, int a1, int b1) {
-    Verts v;
-    for (vec2 p : {vec2(a0, b0), vec2(a1, b0), vec2(a1, b1), vec2(a0, b0), vec2(a1, b1), vec2(a0, b1)})
-      v.addWin(p.x, p.y, W, H);
-    return v;
-  };
+  auto quad = [&](int a0, int b0, int a1, int b1) { return windowRectangle(a0, b0, a1, b1, W, H); };
   DrawState st;
   st.depth = {true, DepthFunc::Less, true};
   ProbeUniforms u;
