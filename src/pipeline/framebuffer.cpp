@@ -53,7 +53,7 @@ void fillPendingTiles(T* rows, size_t pitch, int width, int height, int tilesX, 
     pending[tile] &= uint8_t(~bit);
     const int x0 = int(tile % size_t(tilesX)) * kTileSize, y0 = int(tile / size_t(tilesX)) * kTileSize;
     const int x1 = std::min(width, x0 + kTileSize), y1 = std::min(height, y0 + kTileSize);
-    for (int y = y0; y < y1; ++y) std::fill(rows + size_t(y) * pitch + size_t(x0), rows + size_t(y) * pitch + size_t(x1), value);
+    for (int y = y0; y < y1; ++y) std::fill_n(rows + size_t(y) * pitch + size_t(x0), x1 - x0, value);
   }
 }
 }  // namespace

@@ -26,7 +26,8 @@ void streamRow(void* dst, const void* src, int n) {
 #if defined(__SSE2__)
   if ((reinterpret_cast<uintptr_t>(out) & 15u) == 0)
     for (; i + 4 <= n; i += 4)
-      _mm_stream_si128(reinterpret_cast<__m128i*>(out + 4 * i), _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + 4 * i)));
+      _mm_stream_si128(reinterpret_cast<__m128i*>(out + 4 * i),
+                       _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + 4 * i)));
 #endif
   if (i < n) std::memcpy(out + 4 * i, in + 4 * i, size_t(n - i) * 4);
 }
